@@ -1,0 +1,32 @@
+"""randvib: frequency-domain random-vibration analysis of vehicles on rough roads.
+
+Conventions: SI units; one-sided PSDs per Hz (per cycle/m in space); time dependence
+``e^{+i omega t}``; response spectra ``G_y = H G_in H^H``. See the README for a tour.
+"""
+
+from importlib.metadata import PackageNotFoundError, version
+
+from . import ride, road, vehicle, vehicles, warnings
+from .analysis import Analysis, analyze, default_frequency_grid
+from .ride import RideIndices, ride_indices
+from .spectra import Spectrum
+
+try:
+    __version__ = version("randvib")
+except PackageNotFoundError:  # pragma: no cover - running from a source tree
+    __version__ = "0.0.0+unknown"
+
+__all__ = [
+    "Analysis",
+    "RideIndices",
+    "Spectrum",
+    "__version__",
+    "analyze",
+    "default_frequency_grid",
+    "ride",
+    "ride_indices",
+    "road",
+    "vehicle",
+    "vehicles",
+    "warnings",
+]

@@ -1,0 +1,102 @@
+"""Input checks shared by all modules: every error names the parameter and its value."""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+__all__ = [
+    "as_frequency_grid",
+    "check_finite_array",
+    "check_nonnegative",
+    "check_positive",
+    "check_speed",
+    "check_square_symmetric",
+]
+
+
+def _fmt(value) -> str:
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        return repr(value.item() if hasattr(value, "item") else value)
+    return np.array2string(arr, threshold=6, precision=4)
+
+
+def _scalar(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real | np.floating | np.integer):
+        raise TypeError(f"{name}: must be a real number, got {value!r}")
+    return float(value)
+
+
+def check_positive(name: str, value) -> float:
+    """Return ``value`` as float; raise ``ValueError`` unless it is finite and > 0."""
+    v = _scalar(name, value)
+    if not np.isfinite(v) or v <= 0:
+        raise ValueError(f"{name}: must be > 0, got {_fmt(value)}")
+    return v
+
+
+def check_nonnegative(name: str, value) -> float:
+    """Return ``value`` as float; raise ``ValueError`` unless it is finite and >= 0."""
+    v = _scalar(name, value)
+    if not np.isfinite(v) or v < 0:
+        raise ValueError(f"{name}: must be >= 0, got {_fmt(value)}")
+    return v
+
+
+def check_finite_array(name: str, value, *, ndim: int | None = None, dtype=float) -> np.ndarray:
+    """Return ``value`` as an array; raise ``ValueError`` on NaN/inf or a wrong rank."""
+    try:
+        arr = np.asarray(value, dtype=dtype)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name}: must be numeric, got {value!r}") from exc
+    if ndim is not None and arr.ndim != ndim:
+        raise ValueError(f"{name}: must be {ndim}-dimensional, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        bad = np.flatnonzero(~np.isfinite(arr.ravel()))
+        raise ValueError(
+            f"{name}: contains NaN or infinite values (first at flat index {bad[0]})"
+        )
+    return arr
+
+
+def as_frequency_grid(f, name: str = "f", *, allow_zero: bool = True) -> np.ndarray:
+    """Validate a frequency grid [Hz]: 1-D, finite, >= 0 and strictly increasing."""
+    arr = check_finite_array(name, np.atleast_1d(f), ndim=1)
+    if arr.size == 0:
+        raise ValueError(f"{name}: must contain at least one frequency")
+    if np.any(arr < 0) or (not allow_zero and np.any(arr == 0)):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{name}: frequencies must be {bound}, got min {arr.min()!r}")
+    steps = np.diff(arr)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        raise ValueError(
+            f"{name}: must be strictly increasing, but {name}[{i}]={arr[i]!r} "
+            f"and {name}[{i + 1}]={arr[i + 1]!r}"
+        )
+    return arr
+
+
+def check_speed(speed, name: str = "speed") -> float:
+    """Vehicle speed [m/s]: finite and > 0 (a standing vehicle sees no road spectrum)."""
+    return check_positive(name, speed)
+
+
+def check_square_symmetric(name: str, matrix, *, symmetric: bool = True,
+                           rtol: float = 1e-9) -> np.ndarray:
+    """Validate a real square (optionally symmetric) matrix."""
+    arr = check_finite_array(name, matrix, ndim=2)
+    if arr.shape[0] != arr.shape[1]:
+        raise ValueError(f"{name}: must be square, got shape {arr.shape}")
+    if symmetric:
+        scale = max(np.abs(arr).max(), np.finfo(float).tiny)
+        asym = np.abs(arr - arr.T).max()
+        if asym > rtol * scale:
+            i, j = np.unravel_index(np.argmax(np.abs(arr - arr.T)), arr.shape)
+            raise ValueError(
+                f"{name}: must be symmetric, but {name}[{i},{j}]={arr[i, j]!r} "
+                f"!= {name}[{j},{i}]={arr[j, i]!r}"
+            )
+    return arr

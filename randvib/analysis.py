@@ -1,0 +1,137 @@
+"""Frequency-domain analysis of a vehicle on a rough road: ``rv.analyze`` and its result.
+
+Pipeline (DESIGN.md): road PSD + coherence + wheel layout -> excitation ``G_in(f)``; vehicle
+FRF ``H(f)``; response spectra ``G_y = H G_in H^H`` for every named output, including the
+contact-force cross-spectra of seed 003 eq. 89–92 (mean contact force = static load, eq. 80).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import as_frequency_grid, check_speed
+from .road.coherence import Coherence, FullyCorrelated
+from .road.excitation import excitation
+from .road.psd import RoadPSD
+from .spectra import Spectrum
+from .vehicle.frf import FRF, check_grid_resolution, frf
+from .vehicle.model import VehicleModel
+
+__all__ = ["Analysis", "analyze", "default_frequency_grid"]
+
+
+def default_frequency_grid(vehicle: VehicleModel, *, f_min: float = 0.05,
+                           f_max: float | None = None, points_per_band: int = 10,
+                           min_points: int = 1000) -> np.ndarray:
+    """A geometric grid [Hz] that resolves every mode of ``vehicle``.
+
+    From ``f_min`` (0.05 Hz) to ``f_max`` (default: the larger of 80 Hz and 4x the highest
+    natural frequency), with at least ``points_per_band`` points across the half-power band
+    ``2 zeta f_n`` of the most lightly damped mode.
+    """
+    modes = vehicle.modes()
+    top = float(modes.frequency_hz.max()) if modes.frequency_hz.size else 10.0
+    f_max = max(80.0, 4.0 * top) if f_max is None else float(f_max)
+    zetas = modes.damping_ratio[modes.damping_ratio < 1.0]
+    zeta_min = float(max(zetas.min(), 1e-3)) if zetas.size else 0.5
+    ratio = 1.0 + 2.0 * zeta_min / points_per_band  # geometric step
+    num = int(np.ceil(np.log(f_max / f_min) / np.log(ratio))) + 1
+    return np.geomspace(f_min, f_max, max(num, min_points))
+
+
+@dataclass
+class Analysis:
+    """Result of :func:`analyze`: the vehicle's response spectra on one road at one speed.
+
+    Attributes
+    ----------
+    vehicle, road, coherence, speed
+        The inputs (speed in m/s).
+    f : ndarray
+        Frequencies [Hz].
+    frf : FRF
+        ``H`` (nf, p, N) from road heights to every named output.
+    excitation : Spectrum
+        Input spectral matrix of the road heights under the wheels [m²/Hz].
+    spectrum : Spectrum
+        One-sided response spectra of all named outputs (computed lazily per entry).
+    """
+
+    vehicle: VehicleModel
+    road: RoadPSD
+    coherence: Coherence
+    speed: float
+    f: np.ndarray
+    frf: FRF
+    excitation: Spectrum
+    spectrum: Spectrum
+
+    def psd(self, output: str) -> np.ndarray:
+        """One-sided PSD of ``output`` [unit²/Hz]."""
+        return self.spectrum.psd(output)
+
+    def rms(self, output: str) -> float:
+        """RMS of ``output`` [unit] (trapezoidal integral over the grid)."""
+        return self.spectrum.rms(output)
+
+    @property
+    def static_loads(self) -> dict[str, float]:
+        """Static wheel loads P0 [N]: the mean contact forces (seed 003 eq. 80)."""
+        return self.vehicle.static_loads
+
+    def contact_force_spectrum(self) -> Spectrum:
+        """Spectral matrix of the dynamic contact forces of all wheels [N²/Hz] (eq. 89–92)."""
+        return self.spectrum.select([f"tire.{w}.force" for w in self.vehicle.wheel_names])
+
+    @property
+    def outputs(self) -> tuple[str, ...]:
+        """Names of the available outputs."""
+        return self.spectrum.labels
+
+
+def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *,
+            coherence: Coherence | None = None, outputs: Sequence[str] | None = None,
+            check_grid: bool = True) -> Analysis:
+    """Response spectra of ``vehicle`` driven at ``speed`` over ``road``.
+
+    Parameters
+    ----------
+    vehicle : VehicleModel
+        A library or assembled model.
+    road : RoadPSD
+        Road PSD ``Gd(n)`` (one-sided per cycle/m), e.g. ``rv.road.ISO8608("C")``.
+    speed : float
+        Speed [m/s] (> 0). 20 m/s = 72 km/h by default.
+    f : array_like, optional
+        Frequency grid [Hz]; default :func:`default_frequency_grid`.
+    coherence : Coherence, optional
+        Coherence between left and right tracks (default :class:`FullyCorrelated`).
+    outputs : sequence of str, optional
+        Restrict to these outputs (default: all of ``vehicle.outputs``).
+    check_grid : bool
+        Warn (:class:`~randvib.warnings.GridResolutionWarning`) if the grid under-resolves a
+        mode.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C"), speed=20.0)
+    >>> round(res.rms("body.accel"), 3)        # m/s²
+    0.703
+    """
+    if not isinstance(vehicle, VehicleModel):
+        raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
+    if not isinstance(road, RoadPSD):
+        raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
+    v = check_speed(speed)
+    f = default_frequency_grid(vehicle) if f is None else as_frequency_grid(f)
+    coherence = FullyCorrelated() if coherence is None else coherence
+    if check_grid:
+        check_grid_resolution(vehicle, f, stacklevel=3)
+    S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
+    H = frf(vehicle, f, outputs=outputs)
+    spectrum = Spectrum.from_frf(f, H.H, S_in.data, H.outputs, H.units)
+    return Analysis(vehicle, road, coherence, v, f, H, S_in, spectrum)

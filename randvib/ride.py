@@ -1,0 +1,245 @@
+"""Ride and road-load indices: RMS accelerations, ISO 2631-1 weighting, stroke, DLC, lift-off.
+
+* RMS vertical, pitch and roll body acceleration and driver-seat acceleration (seed 004
+  eq. 11–13), from the response PSDs of :func:`randvib.analyze`.
+* ISO 2631-1 frequency-weighted RMS acceleration ``a_w = sqrt(integral |W(f)|² G(f) df)``
+  with the standard's filters (:func:`weighting`) and its annex-C comfort reactions.
+* Suspension stroke RMS per corner (seed 004 eq. 14–15 — computed with the full response
+  cross-spectra, which eq. 15 as printed omits).
+* Dynamic tire load RMS ``sigma_P`` and relative dynamic load (dynamic load coefficient)
+  ``DLC = sigma_P / P0`` per wheel (seed 004 eq. 16–20); probability of wheel lift-off
+  ``P(P0 + P_dyn < 0) = Phi(-1/DLC)`` for the Gaussian contact force (seed 003 §3.3); and the
+  fourth-power road-damage factor ``E[P⁴]/P0⁴ = 1 + 6 s² + 3 s⁴`` with ``s = DLC``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from scipy import special
+
+from ._validate import as_frequency_grid
+from .analysis import Analysis, analyze
+
+__all__ = [
+    "WEIGHTINGS",
+    "RideIndices",
+    "comfort_reaction",
+    "damage_factor",
+    "liftoff_probability",
+    "ride_indices",
+    "weighted_rms",
+    "weighting",
+]
+
+_SQRT_HALF = 1.0 / np.sqrt(2.0)
+
+#: ISO 2631-1:1997 Table 3 filter parameters: f1, f2 (band limits, Hz), f3, f4, Q4
+#: (acceleration–velocity transition), f5, Q5, f6, Q6 (upward step); ``None`` = filter absent.
+WEIGHTINGS: dict[str, dict[str, float | None]] = {
+    "Wk": dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, Q4=0.63, f5=2.37, Q5=0.91, f6=3.35,
+               Q6=0.91),
+    "Wd": dict(f1=0.4, f2=100.0, f3=2.0, f4=2.0, Q4=0.63, f5=None, Q5=None, f6=None, Q6=None),
+    "Wc": dict(f1=0.4, f2=100.0, f3=8.0, f4=8.0, Q4=0.63, f5=None, Q5=None, f6=None, Q6=None),
+    "We": dict(f1=0.4, f2=100.0, f3=1.0, f4=1.0, Q4=0.63, f5=None, Q5=None, f6=None, Q6=None),
+    "Wf": dict(f1=0.08, f2=0.63, f3=None, f4=0.25, Q4=0.86, f5=0.0625, Q5=0.80, f6=0.10,
+               Q6=0.80),
+}
+
+#: ISO 2631-1 Annex C: likely reactions to the overall weighted RMS acceleration [m/s²].
+COMFORT_SCALE = (
+    (0.315, "not uncomfortable"),
+    (0.63, "a little uncomfortable"),
+    (1.0, "fairly uncomfortable"),
+    (1.6, "uncomfortable"),
+    (2.5, "very uncomfortable"),
+    (np.inf, "extremely uncomfortable"),
+)
+
+
+def weighting(name: str, f) -> np.ndarray:
+    """Complex ISO 2631-1 frequency weighting ``W(i 2 pi f)`` at frequencies ``f`` [Hz].
+
+    ``W = Hh Hl Ht Hs`` with the band-limiting high- and low-pass Butterworth filters
+    ``Hh(f1)``, ``Hl(f2)`` (Q = 1/sqrt 2), the acceleration–velocity transition
+    ``Ht = (1 + s/w3) / (1 + s/(Q4 w4) + s²/w4²)`` and the upward step
+    ``Hs = (1 + s/(Q5 w5) + s²/w5²) / (1 + s/(Q6 w6) + s²/w6²) (w5/w6)²``.
+
+    Parameters
+    ----------
+    name : {"Wk", "Wd", "Wc", "We", "Wf"}
+        Weighting (Wk vertical seat, Wd horizontal, Wc seat back, We rotational,
+        Wf motion sickness).
+    f : array_like
+        Frequencies [Hz] (>= 0).
+
+    Examples
+    --------
+    >>> round(abs(weighting("Wk", 4.0)), 3), round(abs(weighting("Wd", 1.0)), 3)
+    (0.967, 1.011)
+    """
+    if name not in WEIGHTINGS:
+        raise ValueError(f"name: unknown weighting {name!r}; choose from {list(WEIGHTINGS)}")
+    p = WEIGHTINGS[name]
+    f_arr = np.asarray(f, dtype=float)
+    if np.any(~np.isfinite(f_arr)) or np.any(f_arr < 0):
+        raise ValueError("f: frequencies must be finite and >= 0")
+    s = 2j * np.pi * f_arr
+    w1, w2, w4 = (2 * np.pi * p[k] for k in ("f1", "f2", "f4"))
+    H = s ** 2 / (s ** 2 + w1 * s / _SQRT_HALF + w1 ** 2)
+    H = H * w2 ** 2 / (s ** 2 + w2 * s / _SQRT_HALF + w2 ** 2)
+    num_t = 1.0 if p["f3"] is None else 1.0 + s / (2 * np.pi * p["f3"])
+    H = H * num_t / (1.0 + s / (p["Q4"] * w4) + (s / w4) ** 2)
+    if p["f5"] is not None:
+        w5, w6 = 2 * np.pi * p["f5"], 2 * np.pi * p["f6"]
+        H = H * ((1.0 + s / (p["Q5"] * w5) + (s / w5) ** 2)
+                 / (1.0 + s / (p["Q6"] * w6) + (s / w6) ** 2)) * (w5 / w6) ** 2
+    return H
+
+
+def weighted_rms(f, psd, name: str = "Wk") -> float:
+    """Frequency-weighted RMS ``sqrt(integral |W(f)|² G(f) df)`` of an acceleration PSD.
+
+    ``f`` [Hz], ``psd`` one-sided [(m/s²)²/Hz]; returns [m/s²].
+    """
+    f = as_frequency_grid(f)
+    g = np.asarray(psd, dtype=float)
+    if g.shape != f.shape:
+        raise ValueError(f"psd: expected shape {f.shape}, got {g.shape}")
+    return float(np.sqrt(np.trapezoid(np.abs(weighting(name, f)) ** 2 * g, f)))
+
+
+def comfort_reaction(aw: float) -> str:
+    """ISO 2631-1 Annex C reaction to an overall weighted acceleration ``aw`` [m/s²].
+
+    The annex's bands overlap; this uses their lower limits as thresholds
+    (< 0.315 not uncomfortable, 0.315–0.63 a little, 0.63–1 fairly, 1–1.6 uncomfortable,
+    1.6–2.5 very, > 2.5 extremely uncomfortable).
+    """
+    for limit, label in COMFORT_SCALE:
+        if aw < limit:
+            return label
+    return COMFORT_SCALE[-1][1]
+
+
+def liftoff_probability(dlc):
+    """Probability of wheel lift-off ``P(P < 0) = Phi(-1/DLC)`` for a Gaussian contact force."""
+    s = np.asarray(dlc, dtype=float)
+    with np.errstate(divide="ignore"):
+        out = 0.5 * special.erfc(1.0 / (np.sqrt(2.0) * s))
+    return float(out) if out.ndim == 0 else out
+
+
+def damage_factor(dlc):
+    """Fourth-power road-damage factor ``E[P⁴]/P0⁴ = 1 + 6 s² + 3 s⁴`` (Gaussian load)."""
+    s = np.asarray(dlc, dtype=float)
+    out = 1.0 + 6.0 * s ** 2 + 3.0 * s ** 4
+    return float(out) if out.ndim == 0 else out
+
+
+@dataclass
+class RideIndices:
+    """Ride and road-load indices of one vehicle on one road at one speed.
+
+    Accelerations in m/s², rotational in rad/s², strokes in m, forces in N; ``None`` where the
+    model has no such coordinate. Per-wheel/per-corner indices are dicts keyed by tag.
+    """
+
+    vehicle: str
+    road: str
+    speed: float
+    body_accel_rms: float | None
+    pitch_accel_rms: float | None
+    roll_accel_rms: float | None
+    seat_accel_rms: float | None
+    weighted_accel_rms: float
+    weighted_at: str
+    comfort: str
+    stroke_rms: dict[str, float] = field(default_factory=dict)
+    tire_force_rms: dict[str, float] = field(default_factory=dict)
+    static_load: dict[str, float] = field(default_factory=dict)
+    dlc: dict[str, float] = field(default_factory=dict)
+    liftoff_probability: dict[str, float] = field(default_factory=dict)
+    damage_factor: dict[str, float] = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        """Plain-Python dict (JSON-serialisable)."""
+        return asdict(self)
+
+    def summary(self) -> str:
+        """A readable multi-line summary."""
+        lines = [f"{self.vehicle} on {self.road} at {self.speed:.2f} m/s "
+                 f"({3.6 * self.speed:.1f} km/h)"]
+
+        def opt(label, value, unit):
+            if value is not None:
+                lines.append(f"  {label:<34s}{value:10.4g} {unit}")
+
+        opt("RMS body vertical acceleration", self.body_accel_rms, "m/s^2")
+        opt("RMS body pitch acceleration", self.pitch_accel_rms, "rad/s^2")
+        opt("RMS body roll acceleration", self.roll_accel_rms, "rad/s^2")
+        opt("RMS seat vertical acceleration", self.seat_accel_rms, "m/s^2")
+        opt(f"ISO 2631 Wk-weighted ({self.weighted_at})", self.weighted_accel_rms, "m/s^2")
+        lines.append(f"  {'comfort (ISO 2631-1 Annex C)':<34s}{self.comfort:>10s}")
+        if self.stroke_rms:
+            lines.append("  suspension stroke RMS [mm]: " + ", ".join(
+                f"{k} {1e3 * v:.2f}" for k, v in self.stroke_rms.items()))
+        lines.append("  wheel   P0 [kN]  sigma_P [kN]     DLC   P(lift-off)  E[P^4]/P0^4")
+        for w in self.dlc:
+            lines.append(f"  {w:<6s}{self.static_load[w] / 1e3:9.2f}{self.tire_force_rms[w] / 1e3:13.3f}"
+                         f"{self.dlc[w]:9.4f}{self.liftoff_probability[w]:13.3e}"
+                         f"{self.damage_factor[w]:12.4f}")
+        return "\n".join(lines)
+
+    @classmethod
+    def from_analysis(cls, res: Analysis) -> RideIndices:
+        """Compute the indices from an :class:`~randvib.analysis.Analysis` result."""
+        sp = res.spectrum
+
+        def rms(label):
+            return sp.rms(label) if label in sp else None
+
+        seat = "seat.accel" if "seat.accel" in sp else "body.accel"
+        aw = weighted_rms(sp.f, sp.psd(seat), "Wk") if seat in sp else float("nan")
+        strokes = {lab.split(".", 1)[1] if "." in lab else lab: sp.rms(lab)
+                   for lab in sp.labels if lab.startswith("stroke")}
+        force, dlc, lift, dmg = {}, {}, {}, {}
+        P0 = res.vehicle.static_loads
+        for w in res.vehicle.wheel_names:
+            label = f"tire.{w}.force"
+            if label not in sp:
+                continue
+            sigma = sp.rms(label)
+            force[w] = sigma
+            dlc[w] = sigma / P0[w]
+            lift[w] = liftoff_probability(dlc[w])
+            dmg[w] = damage_factor(dlc[w])
+        return cls(
+            vehicle=res.vehicle.name, road=repr(res.road), speed=res.speed,
+            body_accel_rms=rms("body.accel"), pitch_accel_rms=rms("body.pitch_accel"),
+            roll_accel_rms=rms("body.roll_accel"), seat_accel_rms=rms("seat.accel"),
+            weighted_accel_rms=aw, weighted_at=seat.split(".")[0], comfort=comfort_reaction(aw),
+            stroke_rms=strokes, tire_force_rms=force, static_load=dict(P0), dlc=dlc,
+            liftoff_probability=lift, damage_factor=dmg,
+        )
+
+
+def ride_indices(vehicle, road=None, speed: float = 20.0, f=None, *, coherence=None) -> RideIndices:
+    """Ride and road-load indices of ``vehicle`` on ``road`` at ``speed`` [m/s].
+
+    ``vehicle`` may also be an :class:`~randvib.analysis.Analysis` result (then the other
+    arguments are ignored). See :class:`RideIndices` for the fields.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> ri = rv.ride_indices(rv.vehicles.quarter_car(), rv.road.ISO8608("C"), speed=20.0)
+    >>> round(ri.dlc["W"], 4)
+    0.1024
+    """
+    if isinstance(vehicle, Analysis):
+        return RideIndices.from_analysis(vehicle)
+    if road is None:
+        raise ValueError("road: a road PSD model is required, e.g. rv.road.ISO8608('C')")
+    return RideIndices.from_analysis(analyze(vehicle, road, speed, f, coherence=coherence))

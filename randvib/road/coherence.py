@@ -1,0 +1,323 @@
+"""Coherence models between parallel wheel tracks: gamma(n; separation), real or complex.
+
+A coherence model gives, for two tracks ``j`` and ``k`` a lateral distance
+``separation = y_j - y_k`` [m] apart, the normalised cross-spectrum
+``gamma_jk(n) = G_jk(n) / G(n)`` at spatial frequency ``n`` [cycles/m], with the cross-spectrum
+defined as ``E[Xi_j conj(Xi_k)]``. The excitation matrix of a vehicle is built from it in
+:mod:`randvib.road.excitation`. Models that describe a field which is symmetric under
+exchange of the tracks are real; the shift hypothesis (seed 003 eq. 34) is complex.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import special
+
+from .._validate import check_finite_array, check_positive
+from .psd import RoadPSD
+
+__all__ = [
+    "Coherence",
+    "Empirical",
+    "FullyCorrelated",
+    "Isotropic",
+    "Parkhilovskii",
+    "RationalCoherence",
+    "Shift",
+    "Uncorrelated",
+]
+
+_TWO_PI = 2.0 * np.pi
+
+
+def _n_array(n) -> np.ndarray:
+    arr = check_finite_array("n", n)
+    if np.any(arr < 0):
+        raise ValueError(f"n: spatial frequencies must be >= 0, got min {arr.min()!r}")
+    return arr
+
+
+class Coherence:
+    """Base class: ``model(n, separation, psd=None)`` -> gamma(n) (same shape as ``n``).
+
+    ``separation`` is ``y_j - y_k`` [m] (signed; most models use only its magnitude).
+    ``psd`` is the road PSD model, needed only by models derived from it (``Isotropic``).
+    """
+
+    is_complex = False
+
+    def __call__(self, n, separation: float, psd: RoadPSD | None = None) -> np.ndarray:
+        n_arr = _n_array(n)
+        sep = float(separation)
+        if not np.isfinite(sep):
+            raise ValueError(f"separation: must be finite, got {separation!r}")
+        if sep == 0.0:
+            return np.ones(n_arr.shape, dtype=complex if self.is_complex else float)
+        return self._gamma(n_arr, sep, psd)
+
+    def _gamma(self, n, sep, psd):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}()"
+
+
+class FullyCorrelated(Coherence):
+    """gamma = 1: all tracks see the same profile (a "single-track" road)."""
+
+    def _gamma(self, n, sep, psd):
+        return np.ones(n.shape)
+
+
+class Uncorrelated(Coherence):
+    """gamma = 0: the tracks are independent profiles with the same PSD."""
+
+    def _gamma(self, n, sep, psd):
+        return np.zeros(n.shape)
+
+
+class Isotropic(Coherence):
+    """Coherence of a 2-D isotropic road (Heath's integral, seed 003 eq. 25).
+
+    ``gamma(n) = 1 - (2 pi B / Gd(n)) integral_0^inf Gd(sqrt(n² + eta²)) J1(2 pi B eta) d eta``
+
+    (eq. 25 written in cycles/m), evaluated numerically for any PSD model and vectorised over
+    ``n``: composite 8-point Gauss–Legendre panels, geometric near ``eta = 0`` and at most a
+    quarter of the Bessel period wide beyond, up to ``eta_max`` [cycles/m], plus the leading
+    asymptotic tail term ``Gd(r_max) J0(2 pi B eta_max) / (2 pi B)``. For a pure power law with
+    ``w = 2`` the closed form is ``gamma = Omega B K1(Omega B)`` (``Omega = 2 pi n``), which is
+    used directly unless ``method="numeric"``.
+
+    Parameters
+    ----------
+    psd : RoadPSD, optional
+        The road PSD; by default the one the vehicle is driven on.
+    method : {"auto", "numeric"}
+        ``"auto"`` uses the closed form where it applies.
+    eta_max : float, optional
+        Upper limit of the numerical integral [cycles/m]; default ``max(100, 20 max(n))``.
+
+    Examples
+    --------
+    >>> from randvib.road import ISO8608
+    >>> g = Isotropic()(np.array([0.01, 0.1, 1.0]), 1.8, ISO8608("C"))
+    >>> np.round(g, 4)
+    array([0.9912, 0.6204, 0.    ])
+    """
+
+    def __init__(self, psd: RoadPSD | None = None, *, method: str = "auto",
+                 eta_max: float | None = None):
+        if method not in ("auto", "numeric"):
+            raise ValueError(f"method: must be 'auto' or 'numeric', got {method!r}")
+        self.psd = psd
+        self.method = method
+        self.eta_max = None if eta_max is None else check_positive("eta_max", eta_max)
+
+    def __repr__(self) -> str:
+        return f"Isotropic(psd={self.psd!r})" if self.psd is not None else "Isotropic()"
+
+    def _gamma(self, n, sep, psd):
+        model = self.psd if self.psd is not None else psd
+        if model is None:
+            raise ValueError("psd: Isotropic coherence needs the road PSD model")
+        B = abs(sep)
+        from .psd import PowerLaw  # local: avoid a cycle in type checkers
+
+        if (self.method == "auto" and isinstance(model, PowerLaw) and model.w == 2.0
+                and model.n_min is None and model.n_max is None):
+            x = _TWO_PI * n * B
+            out = np.ones(n.shape)
+            pos = x > 0
+            out[pos] = x[pos] * special.k1(x[pos])
+            return out
+        return self._numeric(n, B, model)
+
+    @staticmethod
+    def _nodes(n_pos_min: float, B: float, eta_max: float) -> tuple[np.ndarray, np.ndarray]:
+        """Quadrature nodes and weights on [0, eta_max] [cycles/m]."""
+        lo = max(min(n_pos_min, 1.0 / B) * 1e-4, 1e-9)
+        period = 1.0 / B  # J1(2 pi B eta) has period ~ 1/B in eta
+        geo = np.geomspace(lo, min(period, eta_max), 120)
+        lin = np.arange(geo[-1], eta_max, period / 2.0)
+        edges = np.unique(np.concatenate([[0.0], geo, lin, [eta_max]]))
+        x, w = np.polynomial.legendre.leggauss(8)
+        a, b = edges[:-1, None], edges[1:, None]
+        nodes = (0.5 * (b - a) * x + 0.5 * (b + a)).ravel()
+        weights = (0.5 * (b - a) * w).ravel()
+        return nodes, weights
+
+    def _numeric(self, n, B, model):
+        out = np.zeros(n.shape)
+        flat = n.ravel()
+        gd_n = np.asarray(model(flat), dtype=float)
+        ok = (flat > 0) & (gd_n > 0)
+        res = np.zeros(flat.shape)
+        res[flat == 0] = 1.0
+        if np.any(ok):
+            c = _TWO_PI * B
+            eta_max = self.eta_max or max(100.0, 20.0 * float(flat.max()))
+            eta, wts = self._nodes(float(flat[ok].min()), B, eta_max)
+            j1w = special.j1(c * eta) * wts
+            tail_j0 = special.j0(c * eta_max) / c
+            idx = np.flatnonzero(ok)
+            for start in range(0, idx.size, 256):
+                sub = idx[start:start + 256]
+                nn = flat[sub][:, None]
+                gd_r = np.asarray(model(np.sqrt(nn ** 2 + eta[None, :] ** 2)), dtype=float)
+                integral = gd_r @ j1w
+                integral += np.asarray(model(np.sqrt(flat[sub] ** 2 + eta_max ** 2))) * tail_j0
+                res[sub] = 1.0 - c * integral / gd_n[sub]
+        out = np.clip(res, -1.0, 1.0).reshape(n.shape)
+        return out
+
+
+class Parkhilovskii(Coherence):
+    """Uncorrelation hypothesis of Parkhilovskii (seed 003 eq. 26–27).
+
+    The two tracks at ``+-B/2`` are ``xi = f(x) +- (B/2) c(x)`` with ``f`` the mean profile and
+    ``c`` the cross-slope [rad], uncorrelated. Then ``G_track = G_f + (B/2)² G_c`` and the
+    cross-spectrum is ``G_f - (B/2)² G_c`` (eq. 27 with the half-separation ``Y = B/2``), so
+    ``gamma = (G_f - (B/2)² G_c) / (G_f + (B/2)² G_c)``.
+
+    Parameters
+    ----------
+    mean_psd : RoadPSD
+        PSD of the mean profile f [m³].
+    slope_psd : RoadPSD
+        PSD of the cross-slope c [rad²/(cycle/m)].
+
+    Notes
+    -----
+    The track PSD this model implies is :meth:`track_psd`; pass :meth:`road` as the road model
+    so that the auto-spectra are consistent with the coherence.
+    """
+
+    def __init__(self, mean_psd: RoadPSD, slope_psd: RoadPSD):
+        if not callable(mean_psd) or not callable(slope_psd):
+            raise TypeError("mean_psd, slope_psd: must be road PSD models (callables of n)")
+        self.mean_psd = mean_psd
+        self.slope_psd = slope_psd
+
+    def track_psd(self, n, separation: float) -> np.ndarray:
+        """Auto-PSD of one track ``G_f + (B/2)² G_c`` [m³]."""
+        n = _n_array(n)
+        return self.mean_psd(n) + (0.5 * separation) ** 2 * self.slope_psd(n)
+
+    def road(self, separation: float) -> RoadPSD:
+        """A RoadPSD equal to :meth:`track_psd` for tracks ``separation`` [m] apart."""
+        outer = self
+
+        class _Track(RoadPSD):
+            def _gd(self, n):
+                return outer.track_psd(n, separation)
+
+            def _describe(self):
+                return f"Parkhilovskii track, B={separation}"
+
+        return _Track()
+
+    def _gamma(self, n, sep, psd):
+        gf = self.mean_psd(n)
+        gc = (0.5 * sep) ** 2 * self.slope_psd(n)
+        den = gf + gc
+        out = np.zeros(n.shape)
+        np.divide(gf - gc, den, out=out, where=den > 0)
+        return out
+
+
+class Shift(Coherence):
+    """Shift hypothesis of Sun & Su (seed 003 eq. 28–34): complex coherence ``e^{i 2 pi n s}``.
+
+    The profile of track ``j`` equals that of track ``k`` shifted by a spatial lag ``s_jk``:
+    ``xi_j(x) = xi_k(x + s_jk)``, so ``G_jk = G e^{i Omega s_jk}`` (eq. 34 with our
+    ``E[Xi_j conj(Xi_k)]`` convention).
+
+    Parameters
+    ----------
+    lag : float
+        Spatial lag ``s`` [m] of the track on the left (larger ``y``) relative to the one on the
+        right.
+    width : float, optional
+        Separation [m] at which ``lag`` applies; the lag then scales linearly with separation,
+        ``s_jk = lag (y_j - y_k) / width``, which keeps the matrix positive semi-definite for any
+        number of tracks. Without it the lag is ``lag * sign(y_j - y_k)`` (two tracks).
+    """
+
+    is_complex = True
+
+    def __init__(self, lag: float, width: float | None = None):
+        self.lag = float(lag)
+        if not np.isfinite(self.lag):
+            raise ValueError(f"lag: must be finite, got {lag!r}")
+        self.width = None if width is None else check_positive("width", width)
+
+    def __repr__(self) -> str:
+        return f"Shift(lag={self.lag}, width={self.width})"
+
+    def _gamma(self, n, sep, psd):
+        s = self.lag * (sep / self.width if self.width else np.sign(sep))
+        return np.exp(1j * _TWO_PI * n * s)
+
+
+class Empirical(Coherence):
+    """Empirical coherence of seed 004 (Chen 2019) eq. 10, real.
+
+    ``coh²(n) = (1 - b n)^r`` for ``n <= 0.1``, ``(1 - 0.1 b)^r`` for ``0.1 < n <= 2`` and 0
+    beyond [n in cycles/m], with ``r = 4 B`` (``B`` the track width in m) and
+    ``b = 10 (1 - 0.1^(1/r))`` so that ``coh²(0.1) = 0.1``. The extracted seed text of eq. 10 is
+    garbled ("(a - bn)^r" with ``a = 1``); this is the reconstruction given in the project's
+    design notes. The coherence is ``gamma = sqrt(coh²)``.
+    """
+
+    def _gamma(self, n, sep, psd):
+        r = 4.0 * abs(sep)
+        b = 10.0 * (1.0 - 0.1 ** (1.0 / r))
+        coh2 = np.where(n <= 0.1, (1.0 - b * np.minimum(n, 0.1)) ** r, (1.0 - 0.1 * b) ** r)
+        coh2 = np.where(n > 2.0, 0.0, coh2)
+        return np.sqrt(np.clip(coh2, 0.0, 1.0))
+
+
+class RationalCoherence(Coherence):
+    """Rational coherence of Project Chrono's ``RandomSurfaceTerrain``.
+
+    ``gamma = (1 + (Omega B^a / omega_p)^w)^(-p)`` with ``Omega = 2 pi n`` [rad/m] and ``B`` the
+    track separation [m]. Chrono's presets per ISO class (with ``a = 1``, ``w = 2``):
+    A (8.5, 3.5), B (5.3, 2.2), C (3.0, 1.3), D (1.6, 0.8), E (0.8, 0.5) as
+    ``(omega_p, p)``; use :meth:`for_iso_class`.
+
+    Parameters
+    ----------
+    omega_p : float
+        Corner wavenumber [rad/m] (for ``a = 1``; in general [rad m^(a-1)]).
+    p : float
+        Decay exponent.
+    w : float
+        Waviness (the road's ``w`` in Chrono), default 2.
+    a : float
+        Exponent of the track width, default 1.
+    """
+
+    ISO_PRESETS = {"A": (8.5, 3.5), "B": (5.3, 2.2), "C": (3.0, 1.3), "D": (1.6, 0.8),
+                   "E": (0.8, 0.5)}
+
+    def __init__(self, omega_p: float, p: float, w: float = 2.0, a: float = 1.0):
+        self.omega_p = check_positive("omega_p", omega_p)
+        self.p = check_positive("p", p)
+        self.w = check_positive("w", w)
+        self.a = check_positive("a", a)
+
+    @classmethod
+    def for_iso_class(cls, road_class: str) -> RationalCoherence:
+        """Chrono's preset for ISO 8608 class A–E."""
+        key = str(road_class).strip().upper()
+        if key not in cls.ISO_PRESETS:
+            raise ValueError(
+                f"road_class: Chrono defines presets for A–E only, got {road_class!r}")
+        return cls(*cls.ISO_PRESETS[key])
+
+    def __repr__(self) -> str:
+        return f"RationalCoherence(omega_p={self.omega_p}, p={self.p}, w={self.w}, a={self.a})"
+
+    def _gamma(self, n, sep, psd):
+        x = _TWO_PI * n * abs(sep) ** self.a / self.omega_p
+        return (1.0 + x ** self.w) ** (-self.p)

@@ -1,0 +1,132 @@
+"""Multi-wheel road excitation: the N x N input spectral matrix for a wheel layout at a speed.
+
+Wheel ``j`` at longitudinal position ``x_j`` (forward positive) on the track at lateral
+position ``y_j`` meets the road at ``s = v t + x_j``, so ``Xi_j = e^{i omega x_j / v} Xi_ref``
+and (seed 003 eq. 50–60, seed 004 eq. 9)::
+
+    G_jk(f) = gamma(n; y_j - y_k) G(f) e^{i omega (x_j - x_k) / v},   n = f / v,
+
+with ``gamma = 1`` on the same track and ``G(f) = Gd(f/v)/v`` the temporal road PSD per Hz.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import as_frequency_grid, check_speed
+from ..spectra import Spectrum
+from .coherence import Coherence, FullyCorrelated
+from .psd import RoadPSD
+
+__all__ = ["WheelPosition", "excitation", "track_coherence_matrix"]
+
+_TWO_PI = 2.0 * np.pi
+
+
+@dataclass(frozen=True)
+class WheelPosition:
+    """Where a wheel meets the road: name, ``x`` forward [m] and ``y`` to the left [m]."""
+
+    name: str
+    x: float
+    y: float
+
+
+def _tracks(wheels: Sequence[WheelPosition], tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct track positions and, per wheel, the index of its track."""
+    ys: list[float] = []
+    index = np.empty(len(wheels), dtype=int)
+    for j, w in enumerate(wheels):
+        for t, y in enumerate(ys):
+            if abs(w.y - y) <= tol:
+                index[j] = t
+                break
+        else:
+            ys.append(float(w.y))
+            index[j] = len(ys) - 1
+    return np.array(ys), index
+
+
+def track_coherence_matrix(n, track_y, coherence: Coherence, psd: RoadPSD) -> np.ndarray:
+    """Coherence matrix between tracks, shape (nn, T, T), Hermitian, unit diagonal."""
+    n = np.asarray(n, dtype=float)
+    T = len(track_y)
+    gam = np.zeros((n.size, T, T), dtype=complex)
+    for a in range(T):
+        gam[:, a, a] = 1.0
+        for b in range(a + 1, T):
+            g = np.asarray(coherence(n, track_y[a] - track_y[b], psd), dtype=complex)
+            gam[:, a, b] = g
+            gam[:, b, a] = np.conj(g)
+    return gam
+
+
+def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
+               coherence: Coherence | None = None, track_tol: float = 1e-6,
+               check_psd: bool = True) -> Spectrum:
+    """Input spectral matrix of road heights under ``N`` wheels, one-sided per Hz [m²/Hz].
+
+    Parameters
+    ----------
+    road : RoadPSD
+        Road PSD model ``Gd(n)`` (one-sided per cycle/m).
+    f : array_like
+        Frequencies [Hz], strictly increasing.
+    speed : float
+        Vehicle speed [m/s], > 0.
+    wheels : sequence of WheelPosition or (name, x, y)
+        Wheel layout in the vehicle frame [m] (x forward, y to the left).
+    coherence : Coherence, optional
+        Coherence between distinct tracks; default :class:`FullyCorrelated` (one profile).
+    track_tol : float
+        Wheels whose ``y`` differ by less than this [m] share a track (gamma = 1).
+    check_psd : bool
+        Verify that the track-coherence matrix is positive semi-definite at every frequency
+        (always true for two tracks with ``|gamma| <= 1``) and raise ``ValueError`` otherwise.
+
+    Returns
+    -------
+    Spectrum
+        Labels are the wheel names, unit ``"m"``.
+
+    Examples
+    --------
+    >>> from randvib.road import ISO8608, Isotropic
+    >>> S = excitation(ISO8608("C"), [1.0, 2.0], 20.0,
+    ...                [("FL", 1.2, 0.8), ("FR", 1.2, -0.8)], coherence=Isotropic())
+    >>> S.labels
+    ('FL', 'FR')
+    """
+    f = as_frequency_grid(f)
+    v = check_speed(speed)
+    if coherence is None:
+        coherence = FullyCorrelated()
+    if not isinstance(coherence, Coherence):
+        raise TypeError(f"coherence: must be a randvib Coherence model, got {coherence!r}")
+    pos = [w if isinstance(w, WheelPosition) else WheelPosition(*w) for w in wheels]
+    if not pos:
+        raise ValueError("wheels: need at least one wheel")
+    n = f / v
+    G = road.temporal(f, v)
+    track_y, track_of = _tracks(pos, track_tol)
+    gam = track_coherence_matrix(n, track_y, coherence, road)
+    mag = np.abs(gam)
+    if np.any(mag > 1.0 + 1e-9):
+        raise ValueError(f"coherence: {coherence!r} returned |gamma| > 1 (max {mag.max():.6g})")
+    if check_psd and len(track_y) > 2:
+        lam = np.linalg.eigvalsh(gam)
+        if lam.min() < -1e-9:
+            k = int(np.argmin(lam.min(axis=1)))
+            raise ValueError(
+                f"coherence: {coherence!r} gives a track-coherence matrix that is not positive "
+                f"semi-definite at f={f[k]:.4g} Hz (eigenvalue {lam[k].min():.3g}); choose a "
+                "model that is consistent for more than two tracks (Isotropic, Shift with width)"
+            )
+    x = np.array([w.x for w in pos])
+    phase = np.exp(1j * _TWO_PI * f[:, None] * x[None, :] / v)          # (nf, N)
+    gw = gam[:, track_of][:, :, track_of]                                 # (nf, N, N)
+    data = G[:, None, None] * gw * phase[:, :, None] * np.conj(phase[:, None, :])
+    return Spectrum(f, data, [w.name for w in pos], units="m", check=False)

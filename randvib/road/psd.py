@@ -1,0 +1,463 @@
+"""Road-roughness PSD models Gd(n): one-sided, per cycle/m, with the temporal form G(f).
+
+Every model here is a callable ``Gd(n)`` returning the one-sided displacement PSD in
+m³ (= m²/(cycle/m)) at spatial frequencies ``n`` [cycles/m], so that the profile variance is
+``integral_0^inf Gd(n) dn``. Models published in another form are converted in their
+constructors (see each class): one-sided per rad/m ``Phi(Omega)`` gives ``Gd = 2 pi Phi``;
+two-sided per rad/m ``S(Omega)`` (seed 003, Sun 2013, eq. 2) gives ``Gd = 4 pi S``.
+
+At a constant speed ``v`` [m/s] the road seen by a wheel has the one-sided temporal PSD per Hz
+``G(f) = Gd(f / v) / v`` [m²/Hz] (:meth:`RoadPSD.temporal`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import check_finite_array, check_positive, check_speed
+
+__all__ = [
+    "GBT7031",
+    "ISO8608",
+    "ISO_CLASS_MEANS",
+    "BandLimitedPowerLaw",
+    "DampedCosine",
+    "ExponentialPiecewise",
+    "FirstOrderRational",
+    "Gillespie",
+    "KimKawatani",
+    "PiecewisePowerLaw",
+    "PowerLaw",
+    "RoadPSD",
+    "SayersPower",
+    "SecondOrderRational",
+    "SecondOrderResonant",
+    "iso_class",
+]
+
+_TWO_PI = 2.0 * np.pi
+
+#: ISO 8608 class means Gd(n0 = 0.1 cycle/m) [m³]; class bounds are x0.5 and x2.
+ISO_CLASS_MEANS: dict[str, float] = {
+    c: 16e-6 * 4.0 ** i for i, c in enumerate("ABCDEFGH")
+}
+
+_CONVENTION_FACTOR = {"two-sided": 4.0 * np.pi, "one-sided": _TWO_PI}
+
+
+def _convention_factor(convention: str) -> float:
+    try:
+        return _CONVENTION_FACTOR[convention]
+    except KeyError:
+        raise ValueError(
+            f"convention: must be 'two-sided' or 'one-sided' (per rad/m), got {convention!r}"
+        ) from None
+
+
+def iso_class(Gd_n0: float) -> str:
+    """ISO 8608 class letter of a road with ``Gd(0.1 cycle/m) = Gd_n0`` [m³].
+
+    Class X covers ``[mean_X / 2, 2 mean_X)``; values below class A's range are reported as
+    ``"A"`` and above class H's as ``"H"``.
+
+    >>> iso_class(256e-6), iso_class(93e-6)
+    ('C', 'B')
+    """
+    g = check_positive("Gd_n0", Gd_n0)
+    k = int(np.floor(np.log(g / (16e-6 / 2.0)) / np.log(4.0)))
+    return "ABCDEFGH"[min(max(k, 0), 7)]
+
+
+class RoadPSD:
+    """Base class of road PSD models: ``Gd(n)`` one-sided per cycle/m [m³].
+
+    Subclasses implement :meth:`_gd` for ``n > 0``; the base class applies the optional band
+    limits ``n_min <= n <= n_max`` [cycles/m] (zero outside) and validates input.
+    """
+
+    n_min: float | None = None
+    n_max: float | None = None
+
+    def _set_band(self, n_min, n_max) -> None:
+        self.n_min = None if n_min is None else check_positive("n_min", n_min)
+        self.n_max = None if n_max is None else check_positive("n_max", n_max)
+        if self.n_min is not None and self.n_max is not None and self.n_min >= self.n_max:
+            raise ValueError(f"n_min: must be < n_max={self.n_max!r}, got {self.n_min!r}")
+
+    def _gd(self, n: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def __call__(self, n) -> np.ndarray:
+        """One-sided PSD Gd(n) [m³] at spatial frequencies ``n`` [cycles/m] (n >= 0)."""
+        n_arr = check_finite_array("n", n)
+        if np.any(n_arr < 0):
+            raise ValueError(f"n: spatial frequencies must be >= 0, got min {n_arr.min()!r}")
+        out = np.zeros(n_arr.shape)
+        mask = n_arr > 0
+        if self.n_min is not None:
+            mask &= n_arr >= self.n_min
+        if self.n_max is not None:
+            mask &= n_arr <= self.n_max
+        if np.any(mask):
+            with np.errstate(over="ignore"):
+                out[mask] = self._gd(n_arr[mask])
+        return out if out.ndim else float(out)
+
+    # conversions ----------------------------------------------------------------
+    def temporal(self, f, speed: float) -> np.ndarray:
+        """One-sided temporal PSD per Hz seen at ``speed`` [m/s]: ``G(f) = Gd(f/v)/v`` [m²/Hz]."""
+        v = check_speed(speed)
+        return self(np.asarray(f, dtype=float) / v) / v
+
+    def angular_psd(self, Omega) -> np.ndarray:
+        """One-sided PSD per rad/m ``Phi(Omega) = Gd(Omega/2pi)/(2pi)`` [m³/rad]."""
+        return self(np.asarray(Omega, dtype=float) / _TWO_PI) / _TWO_PI
+
+    def two_sided_angular_psd(self, Omega) -> np.ndarray:
+        """Two-sided PSD per rad/m ``S(Omega) = Gd(|Omega|/2pi)/(4pi)`` (seed 003 convention)."""
+        return self(np.abs(np.asarray(Omega, dtype=float)) / _TWO_PI) / (4.0 * np.pi)
+
+    def variance(self, n_min: float, n_max: float, num: int = 20001) -> float:
+        """Profile variance [m²] between ``n_min`` and ``n_max`` [cycles/m] (log-grid quadrature)."""
+        lo, hi = check_positive("n_min", n_min), check_positive("n_max", n_max)
+        if lo >= hi:
+            raise ValueError(f"n_min: must be < n_max={hi!r}, got {lo!r}")
+        n = np.geomspace(lo, hi, num)
+        return float(np.trapezoid(self(n), n))
+
+    def band_limits(self) -> tuple[float | None, float | None]:
+        """``(n_min, n_max)`` [cycles/m]; ``None`` where the model is unbounded."""
+        return self.n_min, self.n_max
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self._describe()})"
+
+    def _describe(self) -> str:
+        return ""
+
+
+class PowerLaw(RoadPSD):
+    """Power law ``Gd(n) = Gd0 (n/n0)^-w`` [m³], one-sided per cycle/m.
+
+    Parameters
+    ----------
+    Gd0 : float
+        PSD at the reference spatial frequency ``n0`` [m³].
+    w : float
+        Waviness exponent (2 for ISO 8608).
+    n0 : float
+        Reference spatial frequency [cycles/m], 0.1 by default.
+    n_min, n_max : float, optional
+        Band limits [cycles/m]; the PSD is zero outside. Default: unbounded.
+
+    Examples
+    --------
+    >>> road = PowerLaw(Gd0=256e-6)
+    >>> float(road(0.1)), float(road(1.0))
+    (0.000256, 2.56e-06)
+    """
+
+    def __init__(self, Gd0: float, w: float = 2.0, n0: float = 0.1, *, n_min=None, n_max=None):
+        self.Gd0 = check_positive("Gd0", Gd0)
+        self.w = check_positive("w", w)
+        self.n0 = check_positive("n0", n0)
+        self._set_band(n_min, n_max)
+
+    @classmethod
+    def angular(cls, Phi0: float, w: float = 2.0, Omega0: float = 1.0, *, n_min=None,
+                n_max=None) -> PowerLaw:
+        """From the one-sided per rad/m form ``Phi(Omega) = Phi0 (Omega/Omega0)^-w``.
+
+        ``Phi0`` [m³/rad] at ``Omega0`` [rad/m]. Converted with ``Gd(n) = 2 pi Phi(2 pi n)``.
+        """
+        check_positive("Phi0", Phi0)
+        check_positive("Omega0", Omega0)
+        n0 = Omega0 / _TWO_PI
+        return cls(_TWO_PI * Phi0, w, n0, n_min=n_min, n_max=n_max)
+
+    @classmethod
+    def two_sided(cls, S0: float, w: float = 2.0, Omega0: float = 1.0, *, n_min=None,
+                  n_max=None) -> PowerLaw:
+        """From the two-sided per rad/m form ``S(Omega) = S0 (|Omega|/Omega0)^-w`` (seed 003).
+
+        ``S0`` [m³/rad] at ``Omega0`` [rad/m]. Converted with ``Gd(n) = 4 pi S(2 pi n)``.
+        """
+        check_positive("S0", S0)
+        check_positive("Omega0", Omega0)
+        return cls(4.0 * np.pi * S0, w, Omega0 / _TWO_PI, n_min=n_min, n_max=n_max)
+
+    def _gd(self, n):
+        return self.Gd0 * (n / self.n0) ** (-self.w)
+
+    def _describe(self):
+        band = "" if self.n_min is None and self.n_max is None else \
+            f", n_min={self.n_min}, n_max={self.n_max}"
+        return f"Gd0={self.Gd0:.4g} m^3, w={self.w}, n0={self.n0}{band}"
+
+
+class ISO8608(PowerLaw):
+    """ISO 8608 road class A–H: ``Gd(n) = Gd(n0) (n/n0)^-2`` with n0 = 0.1 cycle/m.
+
+    Parameters
+    ----------
+    road_class : str
+        ``"A"`` … ``"H"``.
+    bound : {"mean", "lower", "upper"}
+        Class mean (default; A: 16e-6 m³, each class x4) or its lower (x1/2) / upper (x2)
+        bound. Note that some published code uses the upper bound as "the" class value.
+    n_min, n_max : float, optional
+        Band limits [cycles/m]; default none (a pure power law). ISO 8608 fits over
+        0.011–2.83 cycles/m.
+
+    Examples
+    --------
+    >>> ISO8608("C").Gd0
+    0.000256
+    >>> ISO8608("B", bound="upper").Gd0
+    0.000128
+    """
+
+    standard = "ISO 8608"
+
+    def __init__(self, road_class: str = "C", *, bound: str = "mean", n_min=None, n_max=None):
+        key = str(road_class).strip().upper()
+        if key not in ISO_CLASS_MEANS:
+            raise ValueError(f"road_class: must be one of A–H, got {road_class!r}")
+        factors = {"mean": 1.0, "lower": 0.5, "upper": 2.0}
+        if bound not in factors:
+            raise ValueError(f"bound: must be 'mean', 'lower' or 'upper', got {bound!r}")
+        self.road_class = key
+        self.bound = bound
+        super().__init__(ISO_CLASS_MEANS[key] * factors[bound], 2.0, 0.1,
+                         n_min=n_min, n_max=n_max)
+
+    def _describe(self):
+        extra = "" if self.bound == "mean" else f", bound={self.bound!r}"
+        return f"{self.road_class!r}{extra}"
+
+
+class GBT7031(ISO8608):
+    """Chinese standard GB/T 7031 road class A–H (same class values as ISO 8608)."""
+
+    standard = "GB/T 7031"
+
+
+class BandLimitedPowerLaw(PowerLaw):
+    """Band-limited power law of seed 004 (Chen 2019) eq. 7–8.
+
+    ``Gq(n) = Gq(n0) (n/n0)^-W`` for ``n_l <= n <= n_u`` [cycles/m], zero outside; for
+    ``W = 2`` the temporal form is ``G(f) = Gq(n0) n0² v / f²`` (eq. 8, per Hz).
+    """
+
+    def __init__(self, Gd0: float, w: float = 2.0, n0: float = 0.1, *, n_l: float = 0.011,
+                 n_u: float = 2.83):
+        super().__init__(Gd0, w, n0, n_min=n_l, n_max=n_u)
+
+
+class _SunForm(RoadPSD):
+    """Analytic forms of seed 003 §2.1.1 written in S(Omega), Omega in rad/m.
+
+    ``convention`` states how the published S is normalised: ``"two-sided"`` per rad/m (the
+    convention of seed 003 eq. 2, default) or ``"one-sided"`` per rad/m.
+    """
+
+    def __init__(self, convention: str, n_min, n_max):
+        self.convention = convention
+        self._factor = _convention_factor(convention)
+        self._set_band(n_min, n_max)
+
+    def S(self, Omega) -> np.ndarray:
+        """The published form S(Omega) in its own convention (Omega in rad/m)."""
+        return self(np.abs(np.asarray(Omega, dtype=float)) / _TWO_PI) / self._factor
+
+    def _gd(self, n):
+        return self._factor * self._s(_TWO_PI * n)
+
+
+class SayersPower(_SunForm):
+    """Sayers' power form, seed 003 eq. 5: ``S(Omega) = A Omega^a`` (a < 0, e.g. -2).
+
+    Parameters: ``A`` [m^(3+a)], exponent ``a`` (dimensionless), ``convention`` of S.
+    """
+
+    def __init__(self, A: float, a: float = -2.0, *, convention: str = "two-sided", n_min=None,
+                 n_max=None):
+        self.A = check_positive("A", A)
+        self.a = float(a)
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        return self.A * Om ** self.a
+
+
+class DampedCosine(_SunForm):
+    """Seed 003 eq. 6 (Sussman): ``S = S0 (O² + a² + b²) / ((O² - a² - b²)² + 4 a² O²)``.
+
+    This is the transform of the damped-cosine correlation ``R(X) = sigma² e^{-a|X|} cos bX``
+    with ``S0 = sigma² a / pi`` (two-sided per rad/m), so the variance is ``pi S0 / a``.
+    The extracted seed text reads ``(O² - a² + b²)²`` in the denominator; that sign is not the
+    transform of the correlation the form comes from, and we use ``- a² - b²``.
+    ``a``, ``b`` in rad/m.
+    """
+
+    def __init__(self, S0: float, a: float, b: float, *, convention: str = "two-sided",
+                 n_min=None, n_max=None):
+        self.S0 = check_positive("S0", S0)
+        self.a = check_positive("a", a)
+        self.b = float(b)
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        a2, b2, O2 = self.a ** 2, self.b ** 2, Om ** 2
+        return self.S0 * (O2 + a2 + b2) / ((O2 - a2 - b2) ** 2 + 4.0 * a2 * O2)
+
+
+class FirstOrderRational(_SunForm):
+    """Seed 003 eq. 7: ``S(Omega) = S0 / (Omega² + a²)``; two-sided variance ``pi S0 / a``."""
+
+    def __init__(self, S0: float, a: float, *, convention: str = "two-sided", n_min=None,
+                 n_max=None):
+        self.S0 = check_positive("S0", S0)
+        self.a = check_positive("a", a)
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        return self.S0 / (Om ** 2 + self.a ** 2)
+
+
+class SecondOrderRational(_SunForm):
+    """Seed 003 eq. 8: ``S(Omega) = S0 / (Omega² + a²)²``; two-sided variance ``pi S0/(2a³)``."""
+
+    def __init__(self, S0: float, a: float, *, convention: str = "two-sided", n_min=None,
+                 n_max=None):
+        self.S0 = check_positive("S0", S0)
+        self.a = check_positive("a", a)
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        return self.S0 / (Om ** 2 + self.a ** 2) ** 2
+
+
+class SecondOrderResonant(_SunForm):
+    """Seed 003 eq. 9 (Bolotin): ``S = (4 sigma²/pi) a O0² / ((O² - O0²)² + 4 a² O²)``.
+
+    With this normalisation ``integral_0^inf S dOmega = sigma²``: the published form is
+    one-sided per rad/m, which is therefore this class's default ``convention``.
+    ``sigma`` [m], ``a`` and ``Omega0`` [rad/m].
+    """
+
+    def __init__(self, sigma: float, a: float, Omega0: float, *, convention: str = "one-sided",
+                 n_min=None, n_max=None):
+        self.sigma = check_positive("sigma", sigma)
+        self.a = check_positive("a", a)
+        self.Omega0 = check_positive("Omega0", Omega0)
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        O02 = self.Omega0 ** 2
+        return (4.0 * self.sigma ** 2 / np.pi) * self.a * O02 / (
+            (Om ** 2 - O02) ** 2 + 4.0 * self.a ** 2 * Om ** 2)
+
+
+class Gillespie(RoadPSD):
+    """Seed 003 eq. 10 (Gillespie): ``Gd(n) = Gs [1 + (n0/n)²] / (2 pi n)²``.
+
+    Written, as Gillespie does, in cycles/m and one-sided: ``Gs`` is the slope-PSD level
+    [m/cycle], ``n0`` the transition spatial frequency [cycles/m] below which the PSD steepens
+    from ``n^-2`` to ``n^-4``.
+    """
+
+    def __init__(self, Gs: float, n0: float = 0.05, *, n_min=None, n_max=None):
+        self.Gs = check_positive("Gs", Gs)
+        self.n0 = check_positive("n0", n0)
+        self._set_band(n_min, n_max)
+
+    def _gd(self, n):
+        return self.Gs * (1.0 + (self.n0 / n) ** 2) / (_TWO_PI * n) ** 2
+
+
+class PiecewisePowerLaw(RoadPSD):
+    """ISO split power law, seed 003 eq. 11, in cycles/m and one-sided.
+
+    ``Gd = Gd0 (n/n0)^-w1`` for ``n <= n0``, ``Gd0 (n/n0)^-w2`` for ``n0 < n <= n_b``, and 0
+    beyond the cut-off ``n_b`` [cycles/m]. ``w1 = w2 = 2`` is ISO 8608; the older ISO draft
+    used ``w1 = 2``, ``w2 = 1.5``.
+    """
+
+    def __init__(self, Gd0: float, n0: float = 0.1, w1: float = 2.0, w2: float = 1.5,
+                 n_b: float | None = None):
+        self.Gd0 = check_positive("Gd0", Gd0)
+        self.n0 = check_positive("n0", n0)
+        self.w1 = check_positive("w1", w1)
+        self.w2 = check_positive("w2", w2)
+        self._set_band(None, n_b)
+
+    def _gd(self, n):
+        w = np.where(n <= self.n0, self.w1, self.w2)
+        return self.Gd0 * (n / self.n0) ** (-w)
+
+
+class ExponentialPiecewise(_SunForm):
+    """Marcondes' exponential piecewise form, seed 003 eq. 12 (Omega in rad/m).
+
+    ``S = A1 exp(-k Omega^p)`` for ``Omega <= Omega1`` and ``A2 (Omega - Omega0)^-q`` beyond.
+    The extracted text prints the second branch's exponent as ``q`` while stating every
+    parameter positive; a decaying PSD needs ``-q``, which is what we implement
+    (``Omega0 < Omega1``).
+    """
+
+    def __init__(self, A1: float, k: float, p: float, A2: float, q: float, Omega1: float,
+                 Omega0: float = 0.0, *, convention: str = "two-sided", n_min=None, n_max=None):
+        self.A1 = check_positive("A1", A1)
+        self.k = check_positive("k", k)
+        self.p = check_positive("p", p)
+        self.A2 = check_positive("A2", A2)
+        self.q = check_positive("q", q)
+        self.Omega1 = check_positive("Omega1", Omega1)
+        self.Omega0 = float(Omega0)
+        if self.Omega0 >= self.Omega1:
+            raise ValueError(f"Omega0: must be < Omega1={self.Omega1!r}, got {Omega0!r}")
+        super().__init__(convention, n_min, n_max)
+
+    def _s(self, Om):
+        low = self.A1 * np.exp(-self.k * Om ** self.p)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            high = self.A2 * np.abs(Om - self.Omega0) ** (-self.q)
+        return np.where(Om <= self.Omega1, low, high)
+
+
+class KimKawatani(RoadPSD):
+    """Kim–Kawatani–Lee road spectrum, seed 001 eq. 41: ``S(n) = alpha / (n^k + beta^k)``.
+
+    The paper's roughness frequency is in cycles/m, its PSD one-sided per cycle/m, and its
+    ``alpha`` in cm²/(m/cycle); here ``Gd(n) = 1e-4 alpha / (n^k + beta^k)`` [m³].
+
+    Parameters
+    ----------
+    alpha : float
+        Spectral roughness coefficient [cm²/(m/cycle)] (0.003 "good", 0.01 "average",
+        0.03 "poor").
+    beta : float
+        Spectral shape coefficient [cycles/m] (0.02 in the paper).
+    exponent : float
+        Spectral roughness exponent ``n`` of the paper (2.5 there).
+
+    Examples
+    --------
+    >>> road = KimKawatani(0.003, 0.02, 2.5)
+    >>> iso_class(road(0.1))      # "Good" in the paper = ISO class B
+    'B'
+    """
+
+    def __init__(self, alpha: float, beta: float = 0.02, exponent: float = 2.5, *, n_min=None,
+                 n_max=None):
+        self.alpha = check_positive("alpha", alpha)
+        self.beta = check_positive("beta", beta)
+        self.exponent = check_positive("exponent", exponent)
+        self._set_band(n_min, n_max)
+
+    def _gd(self, n):
+        return 1e-4 * self.alpha / (n ** self.exponent + self.beta ** self.exponent)
+
+    def _describe(self):
+        return f"alpha={self.alpha} cm^2/(m/cycle), beta={self.beta}, n={self.exponent}"

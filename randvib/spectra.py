@@ -1,0 +1,350 @@
+"""Spectrum: a one-sided, per-Hz spectral matrix of named signals on a frequency grid.
+
+Convention (used everywhere in randvib): ``data[k, a, b]`` is the one-sided cross-spectral
+density ``G_ab(f_k) = 2 S_ab(f_k)`` per Hz, with ``S_ab = E[A conj(B)]`` per unit bandwidth and
+time dependence ``e^{+i omega t}``. The variance of signal ``a`` is ``integral_0^inf G_aa df``.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from ._validate import as_frequency_grid, check_finite_array
+from .warnings import VarianceTruncationWarning
+
+__all__ = ["Spectrum"]
+
+_TWO_PI = 2.0 * np.pi
+
+
+class Spectrum:
+    """One-sided cross-spectral matrix G(f) [unit²/Hz] of ``p`` named signals.
+
+    Parameters
+    ----------
+    f : array_like, shape (nf,)
+        Frequencies [Hz], strictly increasing and >= 0.
+    data : array_like, shape (nf, p, p) or (nf,) for a single signal
+        One-sided spectral density per Hz, Hermitian in the last two axes.
+    labels : sequence of str
+        Signal names (length ``p``).
+    units : str or sequence of str, optional
+        Unit of each signal (not of its PSD), e.g. ``"m/s^2"``. The PSD unit is ``unit²/Hz``.
+    check : bool
+        Validate Hermitian symmetry and finiteness (default True).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> f = np.linspace(0.0, 10.0, 101)
+    >>> s = Spectrum(f, np.full(f.size, 2.0), ["x"], units="m")
+    >>> round(s.rms("x") ** 2, 12)   # variance = integral of G over f
+    20.0
+    """
+
+    def __init__(self, f, data, labels: Sequence[str], units: str | Sequence[str] | None = None,
+                 *, check: bool = True):
+        self._f = as_frequency_grid(f)
+        labels = tuple(str(s) for s in labels)
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"labels: must be unique, got {labels}")
+        self._labels = labels
+        self._index = {name: i for i, name in enumerate(labels)}
+        self._units = self._normalize_units(units, len(labels))
+        self._factors = None
+        if data is None:  # filled by from_frf
+            self._data = None
+            return
+        arr = np.asarray(data)
+        if arr.ndim == 1:
+            arr = arr[:, None, None]
+        arr = check_finite_array("data", arr, ndim=3, dtype=complex)
+        if arr.shape != (self._f.size, len(labels), len(labels)):
+            raise ValueError(
+                f"data: expected shape (nf, p, p) = ({self._f.size}, {len(labels)}, "
+                f"{len(labels)}), got {arr.shape}"
+            )
+        if check:
+            scale = np.abs(arr).max() if arr.size else 0.0
+            err = np.abs(arr - np.conj(np.swapaxes(arr, 1, 2))).max() if arr.size else 0.0
+            if err > 1e-9 * max(scale, np.finfo(float).tiny):
+                raise ValueError(
+                    f"data: must be Hermitian at every frequency (max |G - G^H| = {err:.3g}, "
+                    f"max |G| = {scale:.3g})"
+                )
+            diag = np.real(np.diagonal(arr, axis1=1, axis2=2))
+            if np.any(diag < -1e-9 * max(scale, np.finfo(float).tiny)):
+                raise ValueError("data: auto-spectra (diagonal) must be >= 0")
+        self._data = arr
+
+    @staticmethod
+    def _normalize_units(units, p: int) -> tuple[str, ...]:
+        if units is None:
+            return ("",) * p
+        if isinstance(units, str):
+            return (units,) * p
+        units = tuple(str(u) for u in units)
+        if len(units) != p:
+            raise ValueError(f"units: expected {p} entries, got {len(units)}")
+        return units
+
+    # ------------------------------------------------------------------ constructors
+    @classmethod
+    def from_frf(cls, f, frf, input_spectrum, labels: Sequence[str],
+                 units: str | Sequence[str] | None = None) -> Spectrum:
+        """Response spectrum ``G_y = H G_in H^H`` kept in factored form.
+
+        Only the entries that are asked for are computed, so a model with many outputs costs
+        memory ``O(nf p N)`` instead of ``O(nf p²)``.
+
+        Parameters
+        ----------
+        f : array_like, shape (nf,)
+            Frequencies [Hz].
+        frf : array_like, shape (nf, p, N)
+            Frequency response from the ``N`` inputs to the ``p`` outputs.
+        input_spectrum : array_like, shape (nf, N, N)
+            One-sided input spectral matrix per Hz.
+        labels, units
+            As for :class:`Spectrum`.
+        """
+        spec = cls(f, None, labels, units)
+        H = np.asarray(frf, dtype=complex)
+        S = np.asarray(input_spectrum, dtype=complex)
+        nf = spec._f.size
+        if H.ndim != 3 or H.shape[0] != nf or H.shape[1] != len(spec._labels):
+            raise ValueError(f"frf: expected shape ({nf}, {len(spec._labels)}, N), got {H.shape}")
+        if S.shape != (nf, H.shape[2], H.shape[2]):
+            raise ValueError(
+                f"input_spectrum: expected shape ({nf}, {H.shape[2]}, {H.shape[2]}), got {S.shape}"
+            )
+        spec._factors = (H, S)
+        return spec
+
+    @classmethod
+    def from_two_sided(cls, f, data, labels, units=None) -> Spectrum:
+        """From a two-sided spectrum per Hz, S(f) on f >= 0: ``G = 2 S``."""
+        return cls(f, 2.0 * np.asarray(data, dtype=complex), labels, units)
+
+    @classmethod
+    def from_angular(cls, omega, data, labels, units=None, *, two_sided: bool = True) -> Spectrum:
+        """From a spectrum per rad/s on omega >= 0 [rad/s].
+
+        Two-sided per rad/s (``two_sided=True``, the random-vibration textbook form
+        ``R(tau) = integral_-inf^inf S(omega) e^{i omega tau} d omega``): ``G(f) = 4 pi S(omega)``.
+        One-sided per rad/s: ``G(f) = 2 pi S(omega)``.
+        """
+        omega = np.asarray(omega, dtype=float)
+        factor = 4.0 * np.pi if two_sided else _TWO_PI
+        return cls(omega / _TWO_PI, factor * np.asarray(data, dtype=complex), labels, units)
+
+    # ------------------------------------------------------------------ basic access
+    @property
+    def f(self) -> np.ndarray:
+        """Frequencies [Hz], shape (nf,)."""
+        return self._f
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Angular frequencies [rad/s], shape (nf,)."""
+        return _TWO_PI * self._f
+
+    @property
+    def labels(self) -> tuple[str, ...]:
+        """Signal names."""
+        return self._labels
+
+    @property
+    def units(self) -> dict[str, str]:
+        """Unit of each signal."""
+        return dict(zip(self._labels, self._units, strict=True))
+
+    @property
+    def data(self) -> np.ndarray:
+        """Full spectral matrix, shape (nf, p, p) [unit²/Hz] (computed on first access)."""
+        if self._data is None:
+            H, S = self._factors
+            self._data = np.einsum("fpi,fij,fqj->fpq", H, S, np.conj(H), optimize=True)
+        return self._data
+
+    def __len__(self) -> int:
+        return len(self._labels)
+
+    def __contains__(self, label: str) -> bool:
+        return label in self._index
+
+    def __repr__(self) -> str:
+        shown = ", ".join(self._labels[:6]) + (", ..." if len(self._labels) > 6 else "")
+        return (f"Spectrum({len(self._labels)} signals [{shown}], {self._f.size} frequencies "
+                f"{self._f[0]:.4g}–{self._f[-1]:.4g} Hz)")
+
+    def _i(self, label: str) -> int:
+        try:
+            return self._index[label]
+        except KeyError:
+            close = [s for s in self._labels if label.split(".")[0] in s][:8]
+            hint = f"; similar: {close}" if close else f"; available: {list(self._labels)[:12]}"
+            raise KeyError(f"label: unknown signal {label!r}{hint}") from None
+
+    def unit(self, label: str) -> str:
+        """Unit of signal ``label``."""
+        return self._units[self._i(label)]
+
+    # ------------------------------------------------------------------ spectra
+    def csd(self, a: str, b: str) -> np.ndarray:
+        """Cross-spectral density ``G_ab(f) = 2 E[A conj(B)]`` per Hz, complex, shape (nf,)."""
+        i, j = self._i(a), self._i(b)
+        if self._data is not None:
+            return self._data[:, i, j]
+        H, S = self._factors
+        return np.einsum("fi,fij,fj->f", H[:, i, :], S, np.conj(H[:, j, :]))
+
+    def psd(self, label: str) -> np.ndarray:
+        """Auto-spectral density ``G_aa(f)`` [unit²/Hz], real, shape (nf,)."""
+        return np.real(self.csd(label, label))
+
+    def coherence(self, a: str, b: str) -> np.ndarray:
+        """Complex coherence ``G_ab / sqrt(G_aa G_bb)`` (0 where either PSD vanishes)."""
+        gab = self.csd(a, b)
+        den = np.sqrt(self.psd(a) * self.psd(b))
+        out = np.zeros_like(gab)
+        ok = den > 0
+        out[ok] = gab[ok] / den[ok]
+        return out
+
+    def select(self, labels: Iterable[str]) -> Spectrum:
+        """A new Spectrum with only ``labels`` (in that order)."""
+        labels = list(labels)
+        idx = [self._i(s) for s in labels]
+        units = [self._units[i] for i in idx]
+        if self._data is None:
+            H, S = self._factors
+            return Spectrum.from_frf(self._f, H[:, idx, :], S, labels, units)
+        return Spectrum(self._f, self._data[:, idx][:, :, idx], labels, units, check=False)
+
+    def band(self, f_min: float, f_max: float) -> Spectrum:
+        """A new Spectrum restricted to ``f_min <= f <= f_max`` [Hz]."""
+        keep = (self._f >= f_min) & (self._f <= f_max)
+        if keep.sum() < 2:
+            raise ValueError(f"band: fewer than two frequencies in [{f_min}, {f_max}] Hz")
+        if self._data is None:
+            H, S = self._factors
+            return Spectrum.from_frf(self._f[keep], H[keep], S[keep], self._labels, self._units)
+        return Spectrum(self._f[keep], self._data[keep], self._labels, self._units, check=False)
+
+    def to_two_sided(self) -> np.ndarray:
+        """Two-sided spectral matrix per Hz on f >= 0: ``S = G / 2`` (nf, p, p)."""
+        return self.data / 2.0
+
+    def to_angular(self, *, two_sided: bool = True) -> np.ndarray:
+        """Spectral matrix per rad/s on omega >= 0: ``G/(4 pi)`` two-sided, ``G/(2 pi)`` one."""
+        return self.data / (4.0 * np.pi if two_sided else _TWO_PI)
+
+    # ------------------------------------------------------------------ statistics
+    def moment(self, label: str, order: int) -> float:
+        """Spectral moment ``lambda_k = integral_0^inf omega^k G(f) df`` [unit² (rad/s)^k].
+
+        With this definition ``lambda_0`` is the variance and Rice's rates are
+        ``nu_0+ = sqrt(lambda_2/lambda_0) / (2 pi)`` and ``nu_p = sqrt(lambda_4/lambda_2)/(2 pi)``.
+        """
+        return float(np.trapezoid(self.omega ** order * self.psd(label), self._f))
+
+    def moments(self, label: str) -> dict[str, float]:
+        """``{"lambda0", "lambda2", "lambda4"}`` of signal ``label`` (see :meth:`moment`)."""
+        return {f"lambda{k}": self.moment(label, k) for k in (0, 2, 4)}
+
+    def zero_crossing_rate(self, label: str) -> float:
+        """Expected rate of zero up-crossings [1/s] of a Gaussian signal (Rice)."""
+        m = self.moments(label)
+        return float(np.sqrt(m["lambda2"] / m["lambda0"]) / _TWO_PI)
+
+    def peak_rate(self, label: str) -> float:
+        """Expected rate of maxima (peaks) [1/s] of a Gaussian signal (Rice)."""
+        m = self.moments(label)
+        return float(np.sqrt(m["lambda4"] / m["lambda2"]) / _TWO_PI)
+
+    def irregularity_factor(self, label: str) -> float:
+        """``lambda_2 / sqrt(lambda_0 lambda_4)``: 1 for a narrow-band signal, -> 0 broad-band."""
+        m = self.moments(label)
+        return float(m["lambda2"] / np.sqrt(m["lambda0"] * m["lambda4"]))
+
+    def variance(self, label: str | None = None, *, warn: bool = True):
+        """Variance [unit²] by trapezoidal integration of the PSD over the grid.
+
+        With ``label=None`` returns a dict over all signals. With ``warn=True`` a
+        :class:`~randvib.warnings.VarianceTruncationWarning` is raised when the PSD's trend at
+        either end of the grid suggests that more than 1 % of the variance lies outside it.
+        """
+        if label is None:
+            return {s: self.variance(s, warn=warn) for s in self._labels}
+        g = self.psd(label)
+        var = float(np.trapezoid(g, self._f))
+        if warn and var > 0:
+            tail, up, low = self._tail_estimate(label)
+            if tail > 0.01:
+                grid = f"{self._f[0]:.3g}–{self._f[-1]:.3g} Hz"
+                if tail >= 1.0:
+                    which = "above" if not (up < -1.0) else "below"
+                    slope = up if which == "above" else low
+                    msg = (f"{label}: its PSD does not integrate {which} the grid {grid} "
+                           f"(log-log slope {slope:.2f} there), so the variance depends on the "
+                           "grid's end; band-limit the road (n_min/n_max) or widen the grid")
+                else:
+                    msg = (f"{label}: the frequency grid {grid} leaves about "
+                           f"{100 * tail:.1f} % of its variance outside; widen the grid")
+                warnings.warn(msg, VarianceTruncationWarning, stacklevel=3)
+        return var
+
+    def rms(self, label: str | None = None, *, warn: bool = True):
+        """Root-mean-square value [unit] (dict over all signals when ``label`` is None)."""
+        if label is None:
+            return {s: self.rms(s, warn=warn) for s in self._labels}
+        return float(np.sqrt(max(self.variance(label, warn=warn), 0.0)))
+
+    def truncated_fraction(self, label: str) -> float:
+        """Estimated share of the variance of ``label`` lying outside the grid.
+
+        Each end of the PSD is extrapolated as a power law fitted (least squares in log–log,
+        which averages out ripple such as wheelbase filtering) to the points within a factor
+        1.5 of that end (at least 4 points): beyond ``f_max`` a decay ``f^-a`` with ``a > 1``
+        contributes ``G(f_max) f_max/(a-1)``; below ``f_min > 0`` a trend ``f^b`` with
+        ``b > -1`` contributes ``G(f_min) f_min/(b+1)``. A trend that does not integrate (a PSD
+        that decays no faster than ``1/f``, e.g. a tire force on a band-unlimited road with
+        tire damping) counts as fully truncated: 1.
+        """
+        return self._tail_estimate(label)[0]
+
+    def _tail_estimate(self, label: str) -> tuple[float, float, float]:
+        """(fraction outside, fitted upper slope, fitted lower slope)."""
+        f, g = self._f, np.maximum(self.psd(label), 0.0)
+        total = float(np.trapezoid(g, f))
+        slopes = [np.nan, np.nan]
+        if total <= 0:
+            return 0.0, *slopes
+        tails = 0.0
+        ends = [True] + ([False] if f[0] > 0 else [])
+        for upper in ends:
+            if upper:
+                sel = np.flatnonzero(f >= f[-1] / 1.5)
+                if sel.size < 4:
+                    sel = np.arange(max(f.size - 4, 0), f.size)
+            else:
+                sel = np.flatnonzero(f <= 1.5 * f[0])
+                if sel.size < 4:
+                    sel = np.arange(min(4, f.size))
+            ff, gg = f[sel], g[sel]
+            if np.any(gg <= 0) or np.any(ff <= 0) or ff.size < 2 or ff[-1] / ff[0] < 1.0001:
+                continue
+            slope, icpt = np.polyfit(np.log(ff), np.log(gg), 1)
+            edge_f = f[-1] if upper else f[0]
+            edge_g = float(np.exp(icpt + slope * np.log(edge_f)))
+            slopes[0 if upper else 1] = slope
+            if upper:
+                tails += edge_g * edge_f / (-slope - 1.0) if slope < -1.0 else np.inf
+            else:
+                tails += edge_g * edge_f / (slope + 1.0) if slope > -1.0 else np.inf
+        frac = float(min(tails / total, 1.0)) if np.isfinite(tails) else 1.0
+        return frac, *slopes

@@ -1,0 +1,251 @@
+"""Library of vehicle models assembled from documented parameter sets (SI units throughout).
+
+Each function returns a :class:`~randvib.vehicle.model.VehicleModel` built with
+:class:`~randvib.vehicle.assembly.Assembly`; ``vehicle.parameters`` records the values used.
+Where a seed paper's table is garbled or incomplete, the reading is stated in the docstring.
+"""
+
+from __future__ import annotations
+
+from .assembly import G_ACCEL, Assembly
+from .model import VehicleModel
+
+__all__ = [
+    "MODELS",
+    "full_car",
+    "half_car",
+    "quarter_car",
+    "tandem_truck",
+    "walking_beam",
+]
+
+TONNE_FORCE_PER_M = 1000.0 * G_ACCEL  # 1 t/m = 9806.65 N/m (seed 001 units)
+
+
+def quarter_car(ms: float = 4450.0, mu: float = 550.0, ks: float = 1000e3, cs: float = 15e3,
+                kt: float = 1750e3, ct: float = 2e3) -> VehicleModel:
+    """2-DOF quarter car (seed 002, Xia 2015, eq. 1–2); wheel tag ``W``.
+
+    Defaults are seed 002's truck: sprung mass ``ms`` 4450 kg, unsprung ``mu`` 550 kg,
+    suspension ``ks`` 1000 kN/m and ``cs`` 15 kN·s/m, tire ``kt`` 1750 kN/m and ``ct``
+    2 kN·s/m.
+
+    Outputs: ``body.disp/vel/accel``, ``wheel.W.disp/vel/accel``, ``stroke.W``,
+    ``tire.W.force`` [N], ``tire.W.rel_load``, ``tire.W.deflection``.
+
+    Examples
+    --------
+    >>> car = quarter_car()
+    >>> round(car.static_loads["W"] / 1e3, 2)       # (ms + mu) g [kN]
+    49.03
+    >>> [round(f, 2) for f in car.modes().frequency_hz]
+    [1.8, 12.33]
+    """
+    asm = Assembly("quarter car")
+    asm.add_body("body", mass=ms)
+    asm.add_body("wheel.W", mass=mu)
+    asm.add_spring_damper("stroke.W", "body", "wheel.W", k=ks, c=cs)
+    asm.add_tire("W", "wheel.W", k=kt, c=ct)
+    return asm.build(parameters=dict(ms=ms, mu=mu, ks=ks, cs=cs, kt=kt, ct=ct),
+                     description="2-DOF quarter car, seed 002 truck parameters")
+
+
+def half_car(ms: float = 1200.0, Iy: float = 2100.0, a: float = 1.2, b: float = 1.5,
+             muf: float = 80.0, mur: float = 70.0, ksf: float = 40e3, ksr: float = 35e3,
+             csf: float = 3.0e3, csr: float = 2.8e3, ktf: float = 400e3, ktr: float = 400e3,
+             ctf: float = 0.0, ctr: float = 0.0) -> VehicleModel:
+    """4-DOF pitch-plane ("bicycle") car: body heave and pitch, front and rear wheel hop.
+
+    Wheel tags ``F`` (at ``x = a``) and ``R`` (at ``x = -b``) [m]. Both wheels of an axle are
+    lumped, so masses, stiffnesses and damping are per axle. Defaults: a generic mid-size
+    passenger car (body 1200 kg, pitch inertia 2100 kg·m², unsprung 80/70 kg, springs
+    40/35 kN/m, dampers 3.0/2.8 kN·s/m, tires 400 kN/m per axle) — textbook-typical values,
+    not from a seed paper.
+
+    Outputs include ``body.accel``, ``body.pitch_accel``, ``stroke.F``, ``tire.R.force``.
+    """
+    asm = Assembly("half car")
+    asm.add_body("body", mass=ms, pitch_inertia=Iy)
+    for tag, x, mu, ks, cs, kt, ct in (("F", a, muf, ksf, csf, ktf, ctf),
+                                       ("R", -b, mur, ksr, csr, ktr, ctr)):
+        asm.add_body(f"wheel.{tag}", mass=mu, x=x)
+        asm.add_spring_damper(f"stroke.{tag}", ("body", x, 0.0), f"wheel.{tag}", k=ks, c=cs)
+        asm.add_tire(tag, f"wheel.{tag}", k=kt, c=ct)
+    return asm.build(parameters=dict(ms=ms, Iy=Iy, a=a, b=b, muf=muf, mur=mur, ksf=ksf,
+                                     ksr=ksr, csf=csf, csr=csr, ktf=ktf, ktr=ktr, ctf=ctf,
+                                     ctr=ctr),
+                     description="4-DOF half car (pitch plane)")
+
+
+_SEED000_FRONT_TIRE_K = 2400e3
+
+
+def full_car(ms: float = 180e3 / G_ACCEL, Ix: float = 7_200.0, Iy: float = 20_000.0,
+             muf: float = (3.85e3 / 2 + 0.15e3) / G_ACCEL,
+             mur: float = (15.55e3 / 2 + 0.15e3) / G_ACCEL,
+             ksf: float = 1200e3, ksr: float = 4800e3, csf: float = 5e3, csr: float = 20e3,
+             ktf: float = _SEED000_FRONT_TIRE_K, ktr: float = 9600e3, ctf: float = 6e3,
+             ctr: float = 24e3, a: float = 2.5, b: float = 1.5, track_f: float = 1.8,
+             track_r: float = 1.8, damper_track_f: float | None = None,
+             damper_track_r: float | None = None,
+             seat: tuple[float, float] | None = (2.0, 0.5)) -> VehicleModel:
+    """7-DOF full vehicle: body heave, pitch, roll and four wheel hops (seed 000, seed 004).
+
+    Wheel tags ``FL FR RL RR`` at ``x = a`` (front) / ``-b`` (rear) and ``y = +-track/2``
+    (left +). Per-corner springs ``ks*``, dampers ``cs*`` (optionally at their own lateral
+    spacing ``damper_track_*``, as in seed 004's C matrix with ``Ld1, Ld2``), tires ``kt*``,
+    ``ct*``; ``seat`` is a driver-seat point ``(x, y)`` on the body [m] (``None`` to omit),
+    giving ``seat.accel``.
+
+    Defaults: seed 000 Table A1 (a heavy vehicle of 200 kN). Reading of the garbled table:
+
+    * masses are printed as weights in kN: body 180 kN -> 18 355 kg; the unsprung weights
+      3.85 kN (front) and 15.55 kN (rear) are per axle and split between its two wheels, each
+      wheel adding its own 0.15 kN ("wheel weight"): 211.6 kg front, 808.1 kg rear per
+      corner. With this reading the weights add up to the table's net weight G = 200 kN.
+    * inertias are printed in "kN·m²"; read as kg·m² (a weight reading would give a 10 m
+      radius of gyration for an 18 t body). The table calls 20 000 the "x-axis" inertia, but
+      the seed's own mass matrix (eq. 21) applies it to psi, which its stiffness matrix
+      couples with the axle distances lambda1, lambda2 — the pitch. In ISO 8855 axes (x
+      forward) that is ``Iy = 20 000`` (pitch) and ``Ix = 7 200`` (roll).
+    * springs, dampers and tires are per corner (seed 000 eq. 1–7 index them per corner).
+    * the front tire stiffness is missing from the table. **Assumption**: 2400 kN/m, a quarter
+      of the rear 9600 kN/m, the front/rear ratio that every other pair in the table has
+      (1200/4800, 5/20, 6/24).
+    * lambda1 = 2.5 m, lambda2 = 1.5 m, lambda3 = lambda4 = 0.9 m (track 1.8 m).
+
+    Examples
+    --------
+    >>> car = full_car()
+    >>> round(sum(car.static_loads.values()) / 1e3, 3)   # = G of Table A1 [kN]
+    200.0
+    """
+    asm = Assembly("full car (7 DOF)")
+    asm.add_body("body", mass=ms, pitch_inertia=Iy, roll_inertia=Ix)
+    if seat is not None:
+        asm.add_point("seat", "body", float(seat[0]), float(seat[1]))
+    corners = (("FL", a, track_f / 2, damper_track_f), ("FR", a, -track_f / 2, damper_track_f),
+               ("RL", -b, track_r / 2, damper_track_r), ("RR", -b, -track_r / 2,
+                                                          damper_track_r))
+    for tag, x, y, dtrack in corners:
+        front = tag[0] == "F"
+        asm.add_body(f"wheel.{tag}", mass=muf if front else mur, x=x, y=y)
+        ks, cs = (ksf, csf) if front else (ksr, csr)
+        if dtrack is None:
+            asm.add_spring_damper(f"stroke.{tag}", ("body", x, y), f"wheel.{tag}", k=ks, c=cs)
+        else:
+            yd = (dtrack / 2) * (1 if y > 0 else -1)
+            asm.add_spring_damper(f"stroke.{tag}", ("body", x, y), f"wheel.{tag}", k=ks)
+            asm.add_spring_damper(f"damper.{tag}", ("body", x, yd), f"wheel.{tag}", k=0.0, c=cs)
+        asm.add_tire(tag, f"wheel.{tag}", k=ktf if front else ktr, c=ctf if front else ctr)
+    params = dict(ms=ms, Ix=Ix, Iy=Iy, muf=muf, mur=mur, ksf=ksf, ksr=ksr, csf=csf, csr=csr,
+                  ktf=ktf, ktr=ktr, ctf=ctf, ctr=ctr, a=a, b=b, track_f=track_f,
+                  track_r=track_r, damper_track_f=damper_track_f,
+                  damper_track_r=damper_track_r, seat=seat)
+    return asm.build(parameters=params, description="7-DOF full vehicle, seed 000 Table A1")
+
+
+def walking_beam(m1: float = 1100.0, m2: float = 3900.0, I: float = 465.0, s: float = 1.30,
+                 a1: float = 0.5, a2: float = 0.5, k1: float = 1.75e6, k2: float = 1.75e6,
+                 k3: float = 1.0e6, c1: float = 2.0e3, c2: float = 2.0e3,
+                 c3: float = 15.0e3) -> VehicleModel:
+    """Walking-beam suspension of seed 003 §3.3.3 (Fig. 10, Table 2); wheel tags ``L R``.
+
+    A sprung mass ``m2`` (heave) on one spring–damper ``k3, c3`` to an unsprung beam of mass
+    ``m1`` and roll inertia ``I`` (heave and roll), which carries the right tire (``k1, c1``)
+    and the left tire (``k2, c2``) at the ends of its effective width ``s`` [m]. The suspension
+    acts at the point a fraction ``a1`` of ``s`` from the right tire (``a1 + a2 = 1``), the
+    point whose height is ``a2 y1 + a1 y2`` in the paper's coordinates. Defaults are the
+    paper's: m1 1100 kg, m2 3900 kg, I 465 kg·m², s 1.30 m, a1 = a2 = 0.5, k1 = k2 =
+    1.75 MN/m (printed "MN/s"), k3 1.0 MN/m, c3 15 kN·s/m, c1 = c2 = 2 kN·s/m.
+
+    Outputs include ``body.accel``, ``axle.roll_accel``, ``stroke``, ``tire.L.force``,
+    ``tire.R.force``.
+    """
+    if abs(a1 + a2 - 1.0) > 1e-9:
+        raise ValueError(f"a1, a2: must add up to 1, got a1={a1!r}, a2={a2!r}")
+    asm = Assembly("walking beam")
+    asm.add_body("body", mass=m2)
+    asm.add_body("axle", mass=m1, roll_inertia=I)
+    asm.add_spring_damper("stroke", "body", "axle", k=k3, c=c3)
+    asm.add_tire("L", ("axle", 0.0, a2 * s), k=k2, c=c2)
+    asm.add_tire("R", ("axle", 0.0, -a1 * s), k=k1, c=c1)
+    return asm.build(parameters=dict(m1=m1, m2=m2, I=I, s=s, a1=a1, a2=a2, k1=k1, k2=k2,
+                                     k3=k3, c1=c1, c2=c2, c3=c3),
+                     description="walking-beam suspension, seed 003 Table 2")
+
+
+def tandem_truck(total_mass: float = 19.47e3, m_tire_front: float = 250.0,
+                 m_tire_rear: float = 187.5, ksf: float = 161 * TONNE_FORCE_PER_M,
+                 ksr: float = 482 * TONNE_FORCE_PER_M, ktf: float = 321 * TONNE_FORCE_PER_M,
+                 ktr: float = 482 * TONNE_FORCE_PER_M, csf: float = 1.14 * TONNE_FORCE_PER_M,
+                 csr: float = 3.41 * TONNE_FORCE_PER_M, ctf: float = 1.36 * TONNE_FORCE_PER_M,
+                 ctr: float = 1.02 * TONNE_FORCE_PER_M, wheelbase: float = 4.0,
+                 front_share: float = 0.30, tandem_spread: float = 1.30,
+                 track_f: float = 2.0, track_r: float = 1.8, spring_track: float = 1.0,
+                 body_pitch_gyration: float = 1.8, body_roll_gyration: float = 0.8,
+                 axle_roll_gyration: float = 0.8) -> VehicleModel:
+    """8-DOF three-axle dump truck with a rear tandem bogie (seed 001, Kim et al. 1997).
+
+    Coordinates: body heave, pitch, roll; front axle heave and roll (tramp); rear bogie heave,
+    pitch (windup) and roll (tramp) — seed 001 eq. 13–20. Wheel tags ``1L 1R`` (front axle),
+    ``2L 2R`` and ``3L 3R`` (front and rear axle of the bogie).
+
+    Table 2 values (converted from t, t/m and t·s/m with g = 9.80665 m/s²): total mass
+    19.47 t; unsprung mass per tire 0.25 t front, 0.1875 t rear (the bogie carries four);
+    springs per side 161 t/m front, 482 t/m rear; tires 321 t/m front, 482 t/m rear per tire;
+    suspension damping 1.14 / 3.41 t·s/m; tire damping 1.36 / 1.02 t·s/m.
+
+    Fig. 7 (the geometry) is missing from the seed, so the geometry is **assumed**:
+    front axle to bogie centre ``wheelbase`` = 4.0 m with the body CG placed so that the front
+    axle carries ``front_share`` = 30 % of the body weight; bogie axles ``tandem_spread`` =
+    1.30 m apart; tracks 2.0 m front and 1.8 m rear; springs ``spring_track`` = 1.0 m apart
+    laterally; body radii of gyration 1.8 m (pitch) and 0.8 m (roll); axle and bogie roll
+    radius of gyration 0.8 m; bogie pitch inertia that of its four wheel masses at
+    ``+-tandem_spread/2``.
+    """
+    if not 0.0 < front_share < 1.0:
+        raise ValueError(f"front_share: must be in (0, 1), got {front_share!r}")
+    m_front = 2 * m_tire_front
+    m_bogie = 4 * m_tire_rear
+    m_body = total_mass - m_front - m_bogie
+    if m_body <= 0:
+        raise ValueError(f"total_mass: must exceed the unsprung masses, got {total_mass!r}")
+    a = (1.0 - front_share) * wheelbase  # CG behind the front axle
+    x_front, x_bogie = a, a - wheelbase
+    half = tandem_spread / 2
+    asm = Assembly("tandem truck (8 DOF)")
+    asm.add_body("body", mass=m_body, pitch_inertia=m_body * body_pitch_gyration ** 2,
+                 roll_inertia=m_body * body_roll_gyration ** 2)
+    asm.add_body("axle.1", mass=m_front, x=x_front, roll_inertia=m_front * axle_roll_gyration ** 2)
+    asm.add_body("bogie", mass=m_bogie, x=x_bogie, pitch_inertia=m_bogie * half ** 2,
+                 roll_inertia=m_bogie * axle_roll_gyration ** 2)
+    ys = spring_track / 2
+    for side, sgn in (("L", 1.0), ("R", -1.0)):
+        asm.add_spring_damper(f"stroke.1{side}", ("body", x_front, sgn * ys),
+                              ("axle.1", x_front, sgn * ys), k=ksf, c=csf)
+        asm.add_spring_damper(f"stroke.2{side}", ("body", x_bogie, sgn * ys),
+                              ("bogie", x_bogie, sgn * ys), k=ksr, c=csr)
+        asm.add_tire(f"1{side}", ("axle.1", x_front, sgn * track_f / 2), k=ktf, c=ctf)
+    for axle, dx in (("2", half), ("3", -half)):
+        for side, sgn in (("L", 1.0), ("R", -1.0)):
+            asm.add_tire(f"{axle}{side}", ("bogie", x_bogie + dx, sgn * track_r / 2),
+                         k=ktr, c=ctr)
+    params = dict(total_mass=total_mass, m_tire_front=m_tire_front, m_tire_rear=m_tire_rear,
+                  ksf=ksf, ksr=ksr, ktf=ktf, ktr=ktr, csf=csf, csr=csr, ctf=ctf, ctr=ctr,
+                  wheelbase=wheelbase, front_share=front_share, tandem_spread=tandem_spread,
+                  track_f=track_f, track_r=track_r, spring_track=spring_track,
+                  body_pitch_gyration=body_pitch_gyration,
+                  body_roll_gyration=body_roll_gyration,
+                  axle_roll_gyration=axle_roll_gyration)
+    return asm.build(parameters=params, description="8-DOF 3-axle truck, seed 001 Table 2")
+
+
+#: Built-in models by name (used by the command line and specs).
+MODELS = {
+    "quarter_car": quarter_car,
+    "half_car": half_car,
+    "full_car": full_car,
+    "walking_beam": walking_beam,
+    "tandem_truck": tandem_truck,
+}

@@ -1,0 +1,321 @@
+"""VehicleModel: the assembled linear vehicle (M, C, K, Kf, Cf), its wheels and named outputs.
+
+Every output ``y`` is a linear combination of the coordinates, their derivatives and the road
+inputs: ``y = Dq q + Dv q' + Da q'' + Ex xi + Ev xi'``, so that its frequency response is
+``H_y = (Dq + i w Dv - w² Da) H_q + (Ex + i w Ev)`` with ``H_q`` from seed 003 eq. (69).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .._validate import check_finite_array, check_square_symmetric
+
+__all__ = ["Modes", "OutputMap", "VehicleModel", "Wheel"]
+
+
+@dataclass(frozen=True)
+class Wheel:
+    """A tire contact: tag, position ``x`` (forward), ``y`` (left) [m], ``k`` [N/m],
+    ``c`` [N s/m], the body it belongs to and its static load ``P0`` [N]."""
+
+    name: str
+    x: float
+    y: float
+    k: float
+    c: float
+    body: str
+    static_load: float
+
+
+class OutputMap:
+    """Linear maps from (q, q', q'', xi, xi') to named outputs (built by the assembly)."""
+
+    def __init__(self, n: int, N: int):
+        self.n, self.N = n, N
+        self.labels: list[str] = []
+        self.units: list[str] = []
+        self.descriptions: list[str] = []
+        self._rows: list[tuple[np.ndarray, ...]] = []
+
+    def add(self, label: str, unit: str, description: str, *, Dq=None, Dv=None, Da=None,
+            Ex=None, Ev=None) -> None:
+        if label in self.labels:
+            raise ValueError(f"output {label!r} defined twice")
+        zn, zN = np.zeros(self.n), np.zeros(self.N)
+        rows = tuple(np.asarray(r, dtype=float) if r is not None else z
+                     for r, z in ((Dq, zn), (Dv, zn), (Da, zn), (Ex, zN), (Ev, zN)))
+        self.labels.append(label)
+        self.units.append(unit)
+        self.descriptions.append(description)
+        self._rows.append(rows)
+
+    def add_kinematic(self, name: str, row: np.ndarray, unit: str, *, angular: bool = False):
+        if angular:
+            labels = (name, f"{name}_vel", f"{name}_accel")
+        else:
+            labels = (f"{name}.disp", f"{name}.vel", f"{name}.accel")
+        self.add(labels[0], unit, f"{name} displacement", Dq=row)
+        self.add(labels[1], f"{unit}/s", f"{name} velocity", Dv=row)
+        self.add(labels[2], f"{unit}/s^2", f"{name} acceleration", Da=row)
+
+    def freeze(self) -> Outputs:
+        mats = [np.array([r[i] for r in self._rows]) for i in range(5)]
+        return Outputs(tuple(self.labels), tuple(self.units), tuple(self.descriptions), *mats)
+
+
+@dataclass(frozen=True)
+class Outputs:
+    """Named outputs of a vehicle model and their linear maps (see module docstring)."""
+
+    labels: tuple[str, ...]
+    units: tuple[str, ...]
+    descriptions: tuple[str, ...]
+    Dq: np.ndarray
+    Dv: np.ndarray
+    Da: np.ndarray
+    Ex: np.ndarray
+    Ev: np.ndarray
+
+    def index(self, names: Sequence[str] | None) -> list[int]:
+        if names is None:
+            return list(range(len(self.labels)))
+        lookup = {s: i for i, s in enumerate(self.labels)}
+        out = []
+        for s in names:
+            if s not in lookup:
+                raise KeyError(f"outputs: unknown output {s!r}; see vehicle.outputs.labels")
+            out.append(lookup[s])
+        return out
+
+    def __iter__(self):
+        return iter(self.labels)
+
+    def __len__(self):
+        return len(self.labels)
+
+    def __contains__(self, item):
+        return item in self.labels
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Modal properties: damped natural frequencies [Hz], damping ratios, complex shapes.
+
+    ``shapes[:, k]`` is the displacement part of mode ``k`` normalised to unit largest entry;
+    ``undamped_hz`` are the natural frequencies of (K, M) alone; ``dominant[k]`` names the
+    coordinate with the largest modal kinetic energy.
+    """
+
+    frequency_hz: np.ndarray
+    damping_ratio: np.ndarray
+    shapes: np.ndarray
+    undamped_hz: np.ndarray
+    dofs: tuple[str, ...]
+    dominant: tuple[str, ...] = field(default=())
+
+    def table(self) -> list[dict]:
+        """One dict per mode: frequency [Hz], damping ratio, dominant coordinate."""
+        return [{"mode": k + 1, "frequency_hz": float(f), "damping_ratio": float(z),
+                 "dominant": d}
+                for k, (f, z, d) in enumerate(zip(self.frequency_hz, self.damping_ratio,
+                                                  self.dominant, strict=True))]
+
+
+class VehicleModel:
+    """A linear vehicle: ``M q'' + C q' + K q = Kf xi + Cf xi'`` with named outputs.
+
+    Build one with :class:`~randvib.vehicle.assembly.Assembly` or a library function
+    (:mod:`randvib.vehicles`), or from matrices with :meth:`from_matrices`.
+
+    Attributes
+    ----------
+    dofs : tuple of str
+        Coordinate names (heave [m], pitch/roll [rad]).
+    M, C, K : ndarray (n, n)
+        Mass [kg, kg m²], damping [N s/m ...], stiffness [N/m ...] matrices.
+    Kf, Cf : ndarray (n, N)
+        Road-input stiffness and damping matrices (N road inputs = tires).
+    wheels : tuple of Wheel
+        Tire contacts in input order.
+    outputs : Outputs
+        Named outputs (``vehicle.outputs.labels``).
+    parameters : dict
+        The parameters the model was built from (for library models).
+    """
+
+    def __init__(self, *, name: str, dofs, M, C, K, Kf, Cf, wheels, outputs, parameters=None,
+                 description: str = "", static_displacement=None):
+        self.name = name
+        self.dofs = tuple(dofs)
+        n = len(self.dofs)
+        self.M = check_square_symmetric("M", M)
+        self.C = check_square_symmetric("C", C)
+        self.K = check_square_symmetric("K", K)
+        for nm, mat in (("M", self.M), ("C", self.C), ("K", self.K)):
+            if mat.shape != (n, n):
+                raise ValueError(f"{nm}: expected shape ({n}, {n}), got {mat.shape}")
+        if np.linalg.eigvalsh(self.M).min() <= 0:
+            raise ValueError("M: must be positive definite (every coordinate needs inertia)")
+        self.Kf = check_finite_array("Kf", Kf, ndim=2)
+        self.Cf = check_finite_array("Cf", Cf, ndim=2)
+        self.wheels = tuple(wheels)
+        N = len(self.wheels)
+        for nm, mat in (("Kf", self.Kf), ("Cf", self.Cf)):
+            if mat.shape != (n, N):
+                raise ValueError(f"{nm}: expected shape ({n}, {N}), got {mat.shape}")
+        self.outputs = outputs
+        self.parameters = dict(parameters or {})
+        self.description = description
+        self.static_displacement = static_displacement
+
+    # ------------------------------------------------------------------ basics
+    def __repr__(self) -> str:
+        return (f"VehicleModel({self.name!r}: {len(self.dofs)} DOF, wheels "
+                f"{[w.name for w in self.wheels]}, {len(self.outputs)} outputs)")
+
+    @property
+    def n_dof(self) -> int:
+        """Number of coordinates."""
+        return len(self.dofs)
+
+    @property
+    def wheel_names(self) -> tuple[str, ...]:
+        """Wheel tags in input order."""
+        return tuple(w.name for w in self.wheels)
+
+    @property
+    def static_loads(self) -> dict[str, float]:
+        """Static wheel loads P0 [N] (mean contact forces, seed 003 eq. 80)."""
+        return {w.name: w.static_load for w in self.wheels}
+
+    @property
+    def wheel_positions(self) -> list[tuple[str, float, float]]:
+        """``(name, x, y)`` of every wheel [m], the layout the road excitation needs."""
+        return [(w.name, w.x, w.y) for w in self.wheels]
+
+    # ------------------------------------------------------------------ frequency response
+    def frf(self, f, outputs: Sequence[str] | None = None):
+        """Frequency response from road heights to outputs, batched over frequency.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz].
+        outputs : sequence of str, optional
+            Output names (default: all).
+
+        Returns
+        -------
+        FRF
+            ``H`` of shape (nf, p, N): output unit per metre of road height.
+        """
+        from .frf import frf  # local import keeps model.py free of the solver
+
+        return frf(self, f, outputs=outputs)
+
+    def coordinate_frf(self, f) -> np.ndarray:
+        """``H_q = [K - w² M + i w C]^-1 [Kf + i w Cf]`` (seed 003 eq. 69), shape (nf, n, N)."""
+        from .frf import coordinate_frf
+
+        return coordinate_frf(self, f)
+
+    # ------------------------------------------------------------------ modes
+    def state_matrix(self) -> np.ndarray:
+        """First-order system matrix ``A = [[0, I], [-M^-1 K, -M^-1 C]]`` (2n, 2n)."""
+        n = self.n_dof
+        Minv = np.linalg.inv(self.M)
+        return np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ self.K, -Minv @ self.C]])
+
+    def modes(self) -> Modes:
+        """Damped modes from the eigenvalues of :meth:`state_matrix`.
+
+        Returns natural frequencies ``|lambda| / 2 pi`` [Hz], damping ratios
+        ``-Re(lambda)/|lambda|`` and displacement shapes, sorted by frequency; overdamped
+        (real) eigenvalue pairs are reported once with damping ratio 1.
+        """
+        import scipy.linalg as sla
+
+        n = self.n_dof
+        lam, vec = np.linalg.eig(self.state_matrix())
+        tol = 1e-9 * np.maximum(np.abs(lam), 1e-300)
+        freqs, zetas, shapes = [], [], []
+        for k in np.flatnonzero(lam.imag > tol):          # one per complex-conjugate pair
+            wn = abs(lam[k])
+            freqs.append(wn / (2 * np.pi))
+            zetas.append(-lam[k].real / wn)
+            shapes.append(vec[:n, k])
+        real = np.flatnonzero(np.abs(lam.imag) <= tol)    # overdamped: pair the real roots
+        real = real[np.argsort(np.abs(lam[real]))]
+        for a, b in zip(real[0::2], real[1::2], strict=False):
+            wn = np.sqrt(abs(lam[a].real * lam[b].real))
+            freqs.append(wn / (2 * np.pi))
+            zetas.append(-(lam[a].real + lam[b].real) / (2 * wn))
+            shapes.append(vec[:n, a])
+        shapes = [v / v[np.argmax(np.abs(v))] for v in shapes]
+        order = np.argsort(freqs)
+        shapes_arr = np.array(shapes).T[:, order]
+        undamped = np.sqrt(np.abs(sla.eigh(self.K, self.M, eigvals_only=True))) / (2 * np.pi)
+        energy = np.abs(shapes_arr) ** 2 * np.diag(self.M)[:, None]
+        dominant = tuple(self.dofs[i] for i in np.argmax(energy, axis=0))
+        return Modes(np.array(freqs)[order], np.array(zetas)[order], shapes_arr,
+                     np.sort(undamped), self.dofs, dominant)
+
+    # ------------------------------------------------------------------ interop
+    def to_statespace(self, outputs: Sequence[str] | None = None):
+        """python-control ``StateSpace`` driven by the road *velocities* ``xi'`` [m/s].
+
+        States ``[xi, q, q']``: the road heights are integrated inside the model, so that every
+        output — including tire forces and accelerations, which feed the road velocity through
+        the tire damping — is proper. The FRF from road heights therefore is
+        ``H(w) = i w H_ss(i w)``; with the ``w = 2`` ISO road the input ``xi'`` is white noise.
+        """
+        import control
+
+        n, N = self.n_dof, len(self.wheels)
+        Minv = np.linalg.inv(self.M)
+        idx = self.outputs.index(outputs)
+        o = self.outputs
+        A = np.zeros((N + 2 * n, N + 2 * n))
+        B = np.zeros((N + 2 * n, N))
+        B[:N] = np.eye(N)
+        A[N:N + n, N + n:] = np.eye(n)
+        A[N + n:, :N] = Minv @ self.Kf
+        A[N + n:, N:N + n] = -Minv @ self.K
+        A[N + n:, N + n:] = -Minv @ self.C
+        B[N + n:] = Minv @ self.Cf
+        Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
+        Cmat = np.hstack([Ex, Dq, Dv]) + Da @ A[N + n:]
+        Dmat = Ev + Da @ B[N + n:]
+        names = [o.labels[i] for i in idx]
+        return control.ss(A, B, Cmat, Dmat, inputs=[f"{w.name}.road_vel" for w in self.wheels],
+                          outputs=names, name=self.name)
+
+    # ------------------------------------------------------------------ alternative constructor
+    @classmethod
+    def from_matrices(cls, M, C, K, Kf, Cf, *, wheels: Sequence[Wheel], dofs=None,
+                      name: str = "custom", outputs=None) -> VehicleModel:
+        """A model from user matrices; outputs default to each coordinate's disp/vel/accel
+        and each tire's force (tire rows are taken as ``Kf[:, j] / k_j``)."""
+        Mm = check_square_symmetric("M", M)
+        n = Mm.shape[0]
+        dofs = tuple(dofs) if dofs is not None else tuple(f"q{i}" for i in range(n))
+        if outputs is None:
+            om = OutputMap(n, len(wheels))
+            for i, d in enumerate(dofs):
+                e = np.zeros(n)
+                e[i] = 1.0
+                om.add_kinematic(d, e, "-")
+            Kf_arr = np.asarray(Kf, dtype=float)
+            for j, w in enumerate(wheels):
+                J = Kf_arr[:, j] / w.k
+                ex = np.zeros(len(wheels))
+                ex[j] = 1.0
+                om.add(f"tire.{w.name}.force", "N", f"tire {w.name} dynamic contact force",
+                       Dq=-w.k * J, Dv=-w.c * J, Ex=w.k * ex, Ev=w.c * ex)
+            outputs = om.freeze()
+        return cls(name=name, dofs=dofs, M=Mm, C=C, K=K, Kf=Kf, Cf=Cf, wheels=wheels,
+                   outputs=outputs)
