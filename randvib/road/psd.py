@@ -77,6 +77,8 @@ class RoadPSD:
 
     n_min: float | None = None
     n_max: float | None = None
+    #: whether Gd(0) is finite (rational forms); power laws return 0 at n = 0
+    finite_at_zero: bool = False
 
     def _set_band(self, n_min, n_max) -> None:
         self.n_min = None if n_min is None else check_positive("n_min", n_min)
@@ -93,7 +95,7 @@ class RoadPSD:
         if np.any(n_arr < 0):
             raise ValueError(f"n: spatial frequencies must be >= 0, got min {n_arr.min()!r}")
         out = np.zeros(n_arr.shape)
-        mask = n_arr > 0
+        mask = n_arr >= 0 if self.finite_at_zero else n_arr > 0
         if self.n_min is not None:
             mask &= n_arr >= self.n_min
         if self.n_max is not None:
@@ -300,6 +302,8 @@ class DampedCosine(_SunForm):
     ``a``, ``b`` in rad/m.
     """
 
+    finite_at_zero = True
+
     def __init__(self, S0: float, a: float, b: float, *, convention: str = "two-sided",
                  n_min=None, n_max=None):
         self.S0 = check_positive("S0", S0)
@@ -315,6 +319,8 @@ class DampedCosine(_SunForm):
 class FirstOrderRational(_SunForm):
     """Seed 003 eq. 7: ``S(Omega) = S0 / (Omega² + a²)``; two-sided variance ``pi S0 / a``."""
 
+    finite_at_zero = True
+
     def __init__(self, S0: float, a: float, *, convention: str = "two-sided", n_min=None,
                  n_max=None):
         self.S0 = check_positive("S0", S0)
@@ -327,6 +333,8 @@ class FirstOrderRational(_SunForm):
 
 class SecondOrderRational(_SunForm):
     """Seed 003 eq. 8: ``S(Omega) = S0 / (Omega² + a²)²``; two-sided variance ``pi S0/(2a³)``."""
+
+    finite_at_zero = True
 
     def __init__(self, S0: float, a: float, *, convention: str = "two-sided", n_min=None,
                  n_max=None):
@@ -345,6 +353,8 @@ class SecondOrderResonant(_SunForm):
     one-sided per rad/m, which is therefore this class's default ``convention``.
     ``sigma`` [m], ``a`` and ``Omega0`` [rad/m].
     """
+
+    finite_at_zero = True
 
     def __init__(self, sigma: float, a: float, Omega0: float, *, convention: str = "one-sided",
                  n_min=None, n_max=None):

@@ -290,9 +290,10 @@ class VehicleModel:
         Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
         Cmat = np.hstack([Ex, Dq, Dv]) + Da @ A[N + n:]
         Dmat = Ev + Da @ B[N + n:]
-        names = [o.labels[i] for i in idx]
-        return control.ss(A, B, Cmat, Dmat, inputs=[f"{w.name}.road_vel" for w in self.wheels],
-                          outputs=names, name=self.name)
+        # python-control signal names may not contain '.': use '_' (order = outputs asked)
+        names = [o.labels[i].replace(".", "_") for i in idx]
+        return control.ss(A, B, Cmat, Dmat, inputs=[f"road_vel_{w.name}" for w in self.wheels],
+                          outputs=names, name=self.name.replace(" ", "_"))
 
     # ------------------------------------------------------------------ alternative constructor
     @classmethod

@@ -1,0 +1,99 @@
+"""Coherence models: Heath's integral against closed forms; limits of the other models."""
+
+import numpy as np
+import pytest
+from scipy import special
+
+from randvib.road import (
+    ISO8608,
+    Empirical,
+    FirstOrderRational,
+    FullyCorrelated,
+    Isotropic,
+    Parkhilovskii,
+    PowerLaw,
+    RationalCoherence,
+    Shift,
+    Uncorrelated,
+)
+
+
+@pytest.mark.parametrize("B", [0.3, 1.3, 1.8, 3.0])
+def test_heath_numeric_equals_bessel_closed_form_for_w2(B):
+    """Isotropic road with Gd ~ n^-2: gamma(Omega) = Omega B K1(Omega B) (DESIGN.md)."""
+    n = np.geomspace(1e-4, 20.0, 400)
+    gamma = Isotropic(method="numeric")(n, B, ISO8608("C"))
+    x = 2 * np.pi * n * B
+    np.testing.assert_allclose(gamma, x * special.k1(x), rtol=0, atol=1e-6)
+    # the closed-form fast path agrees with the numerical integral
+    np.testing.assert_allclose(Isotropic()(n, B, ISO8608("C")), gamma, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("a", [0.2, 1.0])
+def test_heath_numeric_for_exponential_correlation(a):
+    """S = S0/(Omega²+a²) <-> R = e^{-a rho}, a valid isotropic correlation; its cross-spectrum
+    (1/2pi) integral e^{-a sqrt(X²+Y²)} e^{-i Omega X} dX gives gamma = r Y K1(r Y),
+    r = sqrt(a² + Omega²) (Gradshteyn & Ryzhik 3.961.2)."""
+    Y = 1.5
+    n = np.geomspace(1e-3, 5.0, 200)
+    gamma = Isotropic(method="numeric")(n, Y, FirstOrderRational(S0=1e-5, a=a))
+    r = np.sqrt(a ** 2 + (2 * np.pi * n) ** 2)
+    np.testing.assert_allclose(gamma, r * Y * special.k1(r * Y), rtol=0, atol=2e-6)
+
+
+def test_heath_general_power_law_limits():
+    g = Isotropic()(np.array([1e-5, 0.05, 0.5, 5.0]), 1.8, PowerLaw(1e-4, w=2.5))
+    assert g[0] == pytest.approx(1.0, abs=1e-4)
+    assert np.all(np.diff(g) < 0) and g[-1] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_empirical_seed004_reconstruction():
+    B = 1.8
+    model = Empirical()
+    assert model(np.array([0.1]), B)[0] ** 2 == pytest.approx(0.1, rel=1e-12)
+    assert model(np.array([0.0]), B)[0] == pytest.approx(1.0, abs=1e-14)
+    mid = model(np.array([0.2, 1.0, 2.0]), B)
+    np.testing.assert_allclose(mid ** 2, 0.1, rtol=1e-12)
+    assert model(np.array([2.01]), B)[0] == 0.0
+    r = 4 * B
+    b = 10 * (1 - 0.1 ** (1 / r))
+    assert model(np.array([0.05]), B)[0] == pytest.approx(np.sqrt((1 - 0.05 * b) ** r),
+                                                          rel=1e-12)
+
+
+def test_rational_chrono_presets():
+    model = RationalCoherence.for_iso_class("C")
+    assert (model.omega_p, model.p) == (3.0, 1.3)
+    Om = 2 * np.pi * np.array([0.0, 0.5])
+    np.testing.assert_allclose(model(Om / (2 * np.pi), 1.8),
+                               (1 + (Om * 1.8 / 3.0) ** 2) ** -1.3, rtol=1e-14)
+    with pytest.raises(ValueError, match="road_class"):
+        RationalCoherence.for_iso_class("F")
+
+
+def test_parkhilovskii_limits():
+    road = ISO8608("C")
+    no_slope = Parkhilovskii(road, PowerLaw(1e-30))
+    np.testing.assert_allclose(no_slope(np.array([0.1, 1.0]), 1.8), 1.0, atol=1e-12)
+    # f and (B/2) c equally strong: the tracks are uncorrelated
+    balanced = Parkhilovskii(road, PowerLaw(256e-6 / 0.81))
+    np.testing.assert_allclose(balanced(np.array([0.1, 1.0]), 1.8), 0.0, atol=1e-12)
+    np.testing.assert_allclose(balanced.road(1.8)(0.1), 2 * 256e-6, rtol=1e-12)
+
+
+def test_shift_is_a_pure_phase_with_sign_of_separation():
+    model = Shift(lag=0.4)
+    n = np.array([0.1, 0.7])
+    g = model(n, 1.8)
+    np.testing.assert_allclose(np.abs(g), 1.0, rtol=1e-14)
+    np.testing.assert_allclose(g, np.exp(1j * 2 * np.pi * n * 0.4), rtol=1e-14)
+    np.testing.assert_allclose(model(n, -1.8), np.conj(g), rtol=1e-14)
+
+
+@pytest.mark.parametrize("model", [FullyCorrelated(), Uncorrelated(), Isotropic(), Empirical(),
+                                   RationalCoherence(3.0, 1.3), Shift(0.3)])
+def test_coherence_magnitude_at_most_one_and_one_at_zero_separation(model):
+    n = np.geomspace(1e-3, 10, 50)
+    g = model(n, 1.6, ISO8608("C"))
+    assert np.all(np.abs(g) <= 1 + 1e-12)
+    np.testing.assert_allclose(model(n, 0.0, ISO8608("C")), 1.0)

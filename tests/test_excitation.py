@@ -1,0 +1,120 @@
+"""Excitation matrix: delays, coherence, Hermitian PSD, and the csd sign convention."""
+
+import numpy as np
+import pytest
+from scipy import signal
+
+import randvib as rv
+from randvib.road import (
+    ISO8608,
+    Empirical,
+    FullyCorrelated,
+    Isotropic,
+    Parkhilovskii,
+    PowerLaw,
+    RationalCoherence,
+    Shift,
+    Uncorrelated,
+    excitation,
+)
+
+FOUR = [("FL", 1.3, 0.8), ("FR", 1.3, -0.8), ("RL", -1.5, 0.8), ("RR", -1.5, -0.8)]
+SIX = [("1L", 2.8, 1.0), ("1R", 2.8, -1.0), ("2L", -0.55, 0.9), ("2R", -0.55, -0.9),
+       ("3L", -1.85, 0.9), ("3R", -1.85, -0.9)]
+MODELS = [FullyCorrelated(), Uncorrelated(), Isotropic(), Empirical(),
+          RationalCoherence.for_iso_class("B"), Shift(0.35), Shift(0.35, width=1.8),
+          Parkhilovskii(ISO8608("C"), PowerLaw(1e-4))]
+
+
+TWO_TRACKS_3_AXLES = [(name, x, 0.9 if y > 0 else -0.9) for name, x, y in SIX]
+
+
+@pytest.mark.parametrize("layout", [FOUR, TWO_TRACKS_3_AXLES], ids=["4 wheels", "2 tracks x3"])
+@pytest.mark.parametrize("model", MODELS, ids=lambda m: type(m).__name__)
+def test_excitation_is_hermitian_psd(model, layout):
+    f = np.geomspace(0.05, 60, 300)
+    S = excitation(ISO8608("C"), f, 17.0, layout, coherence=model).data
+    scale = np.abs(S).max()
+    np.testing.assert_allclose(S, np.conj(np.swapaxes(S, 1, 2)), rtol=0, atol=1e-14 * scale)
+    lam = np.linalg.eigvalsh(S)
+    scale = np.abs(S).max(axis=(1, 2))
+    assert np.all(lam.min(axis=1) >= -1e-10 * scale)
+
+
+def test_three_track_layout_with_consistent_models():
+    f = np.geomspace(0.05, 60, 100)
+    for model in (Isotropic(), Shift(0.2, width=1.0), Uncorrelated()):
+        S = excitation(ISO8608("C"), f, 20.0, SIX, coherence=model).data
+        assert np.linalg.eigvalsh(S).min() >= -1e-10 * np.abs(S).max()
+
+
+def test_single_track_and_delay_closed_form():
+    f = np.linspace(0.5, 30, 60)
+    v, L = 12.0, 3.1
+    S = excitation(ISO8608("D"), f, v, [("F", L / 2, 0.0), ("R", -L / 2, 0.0)])
+    G = ISO8608("D").temporal(f, v)
+    np.testing.assert_allclose(S.psd("F"), G, rtol=1e-14)
+    np.testing.assert_allclose(S.csd("F", "R"), G * np.exp(1j * 2 * np.pi * f * L / v),
+                               rtol=1e-12)
+    single = excitation(ISO8608("D"), f, v, [("W", 0.0, 0.0)])
+    np.testing.assert_allclose(single.psd("W"), G, rtol=1e-14)
+
+
+def test_isotropic_cross_spectrum_between_tracks():
+    f = np.linspace(0.5, 10, 20)
+    v, B = 25.0, 1.8
+    S = excitation(ISO8608("C"), f, v, FOUR[:2], coherence=Isotropic())
+    gamma = Isotropic()(f / v, 1.6, ISO8608("C"))
+    np.testing.assert_allclose(S.csd("FL", "FR"), gamma * ISO8608("C").temporal(f, v),
+                               rtol=1e-12)
+    assert B  # layout uses half-track 0.8 m -> separation 1.6 m
+
+
+def test_delay_sign_matches_a_delayed_signal_through_scipy_csd():
+    """Rear wheel sees the front profile delayed by tau: G_FR = G e^{+i omega tau}.
+    scipy.signal.csd(a, b) estimates E[conj(A) B] = conj(G_ab) (DESIGN.md)."""
+    rng = np.random.default_rng(7)
+    fs, lag = 200.0, 7
+    x = rng.normal(size=200_000 + lag)
+    front, rear = x[lag:], x[:-lag]          # rear(t) = front(t - lag/fs)
+    fw, p = signal.csd(front, rear, fs=fs, nperseg=1024)
+    est = np.conj(p)
+    tau = lag / fs
+    band = (fw > 1) & (fw < 60)
+    phase_err = np.angle(est[band] * np.exp(-1j * 2 * np.pi * fw[band] * tau))
+    assert np.max(np.abs(phase_err)) < 0.1
+    # and randvib's matrix has the same phase for wheels tau*v apart
+    v = 10.0
+    S = excitation(ISO8608("C"), fw[band], v, [("F", tau * v, 0), ("R", 0.0, 0)])
+    np.testing.assert_allclose(np.angle(S.csd("F", "R") * np.exp(-1j * 2 * np.pi * fw[band]
+                                                                 * tau)), 0.0, atol=1e-9)
+
+
+def test_shift_gives_rank_one_matrix_for_two_tracks():
+    f = np.linspace(1, 20, 30)
+    S = excitation(ISO8608("C"), f, 20.0, FOUR[:2], coherence=Shift(0.5)).data
+    lam = np.linalg.eigvalsh(S)
+    assert np.all(np.abs(lam[:, 0]) <= 1e-12 * lam[:, 1])
+
+
+def test_invalid_inputs():
+    f = np.linspace(1, 20, 30)
+    with pytest.raises(ValueError, match="speed: must be > 0, got 0"):
+        excitation(ISO8608("C"), f, 0, FOUR)
+    with pytest.raises(ValueError, match="speed: must be > 0"):
+        excitation(ISO8608("C"), f, -3.0, FOUR)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        excitation(ISO8608("C"), f[::-1], 20.0, FOUR)
+    with pytest.raises(TypeError, match="coherence"):
+        excitation(ISO8608("C"), f, 20.0, FOUR, coherence=0.5)
+
+    class AntiCorrelated(rv.road.Coherence):
+        def _gamma(self, n, sep, psd):
+            return np.full(n.shape, -0.9)
+
+    with pytest.raises(ValueError, match="positive semi-definite"):
+        excitation(ISO8608("C"), f, 20.0, SIX, coherence=AntiCorrelated())
+
+
+def test_rv_namespace_names_exist():
+    assert rv.road.ISO8608 is ISO8608 and rv.road.Isotropic is Isotropic
