@@ -187,7 +187,8 @@ class RideIndices:
                 f"{k} {1e3 * v:.2f}" for k, v in self.stroke_rms.items()))
         lines.append("  wheel   P0 [kN]  sigma_P [kN]     DLC   P(lift-off)  E[P^4]/P0^4")
         for w in self.dlc:
-            lines.append(f"  {w:<6s}{self.static_load[w] / 1e3:9.2f}{self.tire_force_rms[w] / 1e3:13.3f}"
+            lines.append(f"  {w:<6s}{self.static_load[w] / 1e3:9.2f}"
+                         f"{self.tire_force_rms[w] / 1e3:13.3f}"
                          f"{self.dlc[w]:9.4f}{self.liftoff_probability[w]:13.3e}"
                          f"{self.damage_factor[w]:12.4f}")
         return "\n".join(lines)

@@ -83,7 +83,7 @@ def test_kim_kawatani_good_road_is_iso_class_b():
 
 def _two_sided_variance(model):
     """integral_-inf^inf S(Omega) dOmega for a two-sided per rad/m model."""
-    val, _ = integrate.quad(lambda O: model.S(O), 0, np.inf, limit=400)
+    val, _ = integrate.quad(lambda Om: model.S(Om), 0, np.inf, limit=400)
     return 2 * val
 
 

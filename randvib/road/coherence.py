@@ -10,6 +10,8 @@ exchange of the tracks are real; the shift hypothesis (seed 003 eq. 34) is compl
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 from scipy import special
 
@@ -297,8 +299,8 @@ class RationalCoherence(Coherence):
         Exponent of the track width, default 1.
     """
 
-    ISO_PRESETS = {"A": (8.5, 3.5), "B": (5.3, 2.2), "C": (3.0, 1.3), "D": (1.6, 0.8),
-                   "E": (0.8, 0.5)}
+    ISO_PRESETS: ClassVar[dict[str, tuple[float, float]]] = {
+        "A": (8.5, 3.5), "B": (5.3, 2.2), "C": (3.0, 1.3), "D": (1.6, 0.8), "E": (0.8, 0.5)}
 
     def __init__(self, omega_p: float, p: float, w: float = 2.0, a: float = 1.0):
         self.omega_p = check_positive("omega_p", omega_p)

@@ -120,7 +120,7 @@ class RoadPSD:
         return self(np.abs(np.asarray(Omega, dtype=float)) / _TWO_PI) / (4.0 * np.pi)
 
     def variance(self, n_min: float, n_max: float, num: int = 20001) -> float:
-        """Profile variance [m²] between ``n_min`` and ``n_max`` [cycles/m] (log-grid quadrature)."""
+        """Profile variance [m²] between ``n_min`` and ``n_max`` [cycles/m] (log-grid rule)."""
         lo, hi = check_positive("n_min", n_min), check_positive("n_max", n_max)
         if lo >= hi:
             raise ValueError(f"n_min: must be < n_max={hi!r}, got {lo!r}")

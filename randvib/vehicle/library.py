@@ -145,7 +145,7 @@ def full_car(ms: float = 180e3 / G_ACCEL, Ix: float = 7_200.0, Iy: float = 20_00
     return asm.build(parameters=params, description="7-DOF full vehicle, seed 000 Table A1")
 
 
-def walking_beam(m1: float = 1100.0, m2: float = 3900.0, I: float = 465.0, s: float = 1.30,
+def walking_beam(m1: float = 1100.0, m2: float = 3900.0, I: float = 465.0, s: float = 1.30,  # noqa: E741
                  a1: float = 0.5, a2: float = 0.5, k1: float = 1.75e6, k2: float = 1.75e6,
                  k3: float = 1.0e6, c1: float = 2.0e3, c2: float = 2.0e3,
                  c3: float = 15.0e3) -> VehicleModel:

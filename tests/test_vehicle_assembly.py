@@ -1,0 +1,232 @@
+"""Assembled vehicle matrices against the seed papers' printed matrices and statics."""
+
+import numpy as np
+import pytest
+
+import randvib as rv
+from randvib.road import Isotropic, excitation
+from randvib.vehicle import G_ACCEL, Assembly, VehicleModel, Wheel
+
+
+def chen_matrices(p):
+    """Seed 004 (Chen 2019) eq. 2–5, typed entry by entry from the print.
+
+    Coordinates X = [x1 heave, x2 roll, x3 pitch, x4..x7 wheels 1..4]; wheels 1, 2 front and
+    3, 4 rear. The extraction lost every minus sign; they are restored here with x3 positive
+    nose *up* (K13 = 2(L1 kfs - L2 krs) requires +L1 at the front) and x2 positive raising
+    wheels 2 and 4 (K24 = -Ls1 kfs, K25 = +Ls1 kfs). Under that reading the print is
+    consistent except for C, whose rows 4–7 print "Ld1 cfd" in the pitch column and "L1 cfd"
+    in the roll column of row 5 — a transposition slip; C is typed here as the symmetric
+    matrix its first three rows imply (C[i, j] = C[j, i]).
+    """
+    mb, Ir, Ip = p["ms"], p["Ix"], p["Iy"]
+    mu1 = mu2 = p["muf"]
+    mu3 = mu4 = p["mur"]
+    kfs, krs, cfd, crd = p["ksf"], p["ksr"], p["csf"], p["csr"]
+    ktf, ktr = p["ktf"], p["ktr"]
+    L1, L2 = p["a"], p["b"]
+    Ls1, Ls2 = p["track_f"] / 2, p["track_r"] / 2
+    Ld1, Ld2 = p["damper_track_f"] / 2, p["damper_track_r"] / 2
+    M = np.diag([mb, Ir, Ip, mu1, mu2, mu3, mu4])
+    K = np.array([
+        [2 * (kfs + krs), 0, 2 * (L1 * kfs - L2 * krs), -kfs, -kfs, -krs, -krs],
+        [0, 2 * (Ls1 ** 2 * kfs + Ls2 ** 2 * krs), 0, Ls1 * kfs, -Ls1 * kfs, Ls2 * krs,
+         -Ls2 * krs],
+        [2 * (L1 * kfs - L2 * krs), 0, 2 * (L1 ** 2 * kfs + L2 ** 2 * krs), -L1 * kfs,
+         -L1 * kfs, L2 * krs, L2 * krs],
+        [-kfs, Ls1 * kfs, -L1 * kfs, kfs + ktf, 0, 0, 0],
+        [-kfs, -Ls1 * kfs, -L1 * kfs, 0, kfs + ktf, 0, 0],
+        [-krs, Ls2 * krs, L2 * krs, 0, 0, krs + ktr, 0],
+        [-krs, -Ls2 * krs, L2 * krs, 0, 0, 0, krs + ktr],
+    ])
+    C = np.array([
+        [2 * (cfd + crd), 0, 2 * (L1 * cfd - L2 * crd), -cfd, -cfd, -crd, -crd],
+        [0, 2 * (Ld1 ** 2 * cfd + Ld2 ** 2 * crd), 0, Ld1 * cfd, -Ld1 * cfd, Ld2 * crd,
+         -Ld2 * crd],
+        [2 * (L1 * cfd - L2 * crd), 0, 2 * (L1 ** 2 * cfd + L2 ** 2 * crd), -L1 * cfd,
+         -L1 * cfd, L2 * crd, L2 * crd],
+        [-cfd, Ld1 * cfd, -L1 * cfd, cfd, 0, 0, 0],
+        [-cfd, -Ld1 * cfd, -L1 * cfd, 0, cfd, 0, 0],
+        [-crd, Ld2 * crd, L2 * crd, 0, 0, crd, 0],
+        [-crd, -Ld2 * crd, L2 * crd, 0, 0, 0, crd],
+    ])
+    Kq = np.zeros((7, 4))
+    Kq[3:, :] = np.diag([ktf, ktf, ktr, ktr])
+    return M, C, K, Kq
+
+
+def test_full_car_matrices_equal_seed004_eq2_to_5():
+    car = rv.vehicles.full_car(ctf=0.0, ctr=0.0, damper_track_f=1.5, damper_track_r=1.4)
+    M, C, K, Kq = chen_matrices(car.parameters)
+    # Chen's coordinates -> ours: x1 = z, x2 = -phi (his roll raises wheel 2 = FR, the right
+    # side; ours raises the left), x3 = -theta (his pitch raises the nose; ours lowers it);
+    # wheels 1..4 = FL, FR, RL, RR.
+    idx = {d: i for i, d in enumerate(car.dofs)}
+    T = np.zeros((7, 7))
+    T[idx["body.z"], 0] = 1
+    T[idx["body.roll"], 1] = -1
+    T[idx["body.pitch"], 2] = -1
+    for j, tag in enumerate(("FL", "FR", "RL", "RR")):
+        T[idx[f"wheel.{tag}.z"], 3 + j] = 1
+    np.testing.assert_allclose(T.T @ car.M @ T, M, rtol=1e-14)
+    np.testing.assert_allclose(T.T @ car.K @ T, K, rtol=1e-12, atol=1e-6)
+    np.testing.assert_allclose(T.T @ car.C @ T, C, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(T.T @ car.Kf, Kq, rtol=1e-14)
+    assert car.wheel_names == ("FL", "FR", "RL", "RR")
+
+
+def test_full_car_static_loads_seed004_eq17():
+    """G1 = L2 mb g / (2L) + mu1 g (seed 004 eq. 17) for a symmetric vehicle."""
+    car = rv.vehicles.full_car()
+    p = car.parameters
+    L = p["a"] + p["b"]
+    front = (p["b"] * p["ms"] / (2 * L) + p["muf"]) * G_ACCEL
+    rear = (p["a"] * p["ms"] / (2 * L) + p["mur"]) * G_ACCEL
+    loads = car.static_loads
+    assert loads["FL"] == pytest.approx(front, rel=1e-10)
+    assert loads["FR"] == pytest.approx(front, rel=1e-10)
+    assert loads["RL"] == pytest.approx(rear, rel=1e-10)
+    assert sum(loads.values()) == pytest.approx(200e3, rel=1e-12)  # seed 000: G = 200 kN
+
+
+def sun_walking_beam_frf(p, omega):
+    """Seed 003 §3.3.3: the printed M, C, K and force matrix of the walking beam, in its
+    coordinates u = [Z1, Z2, y3] (Z_i = y_i - xi_i: 1 right, 2 left), with b = s.
+
+    The print's third row (the beam's moment equation) has a sign slip: its inertia terms
+    (-I/b, +I/b, and +I/b, -I/b in the force matrix) carry the opposite sign to its
+    stiffness and damping terms, which would make the beam's roll statically unstable.
+    Here the inertia terms of row 3 are negated; everything else is as printed.
+    Returns the tire-force FRFs P_i = -(k_i Z_i + c_i Z_i') per unit road height,
+    shape (nw, 2 forces [R, L], 2 inputs [xi1 = R, xi2 = L]).
+    """
+    m1, m2, I, b = p["m1"], p["m2"], p["I"], p["s"]  # noqa: E741 (the paper's names)
+    a1, a2 = p["a1"], p["a2"]
+    k1, k2, k3, c1, c2, c3 = p["k1"], p["k2"], p["k3"], p["c1"], p["c2"], p["c3"]
+    M = np.array([[0, 0, m2], [m1 * a2, m1 * a1, 0], [+I / b, -I / b, 0]])  # row 3 fixed
+    C = np.array([[-c3 * a2, -c3 * a1, c3], [c1 + c3 * a2, c2 + c3 * a1, -c3],
+                  [c1 * a2 * b, -c2 * a1 * b, 0]])
+    K = np.array([[-k3 * a2, -k3 * a1, k3], [k1 + k3 * a2, k2 + k3 * a1, -k3],
+                  [k1 * a2 * b, -k2 * a1 * b, 0]])
+    # force matrix rows act on [xi1'', xi1', xi1, xi2'', xi2', xi2]
+    F = np.array([[0, c3 * a2, k3 * a2, 0, c3 * a1, k3 * a1],
+                  [-m1 * a2, -c3 * a2, -k3 * a2, -m1 * a1, -c3 * a1, -k3 * a1],
+                  [-I / b, 0, 0, +I / b, 0, 0]])                            # row 3 fixed
+    out = np.empty((omega.size, 2, 2), complex)
+    for i, w in enumerate(omega):
+        d = np.array([-w ** 2, 1j * w, 1.0])
+        B = np.stack([F[:, :3] @ d, F[:, 3:] @ d], axis=1)
+        U = np.linalg.solve(K - w ** 2 * M + 1j * w * C, B)
+        out[i, 0] = -(k1 + 1j * w * c1) * U[0]
+        out[i, 1] = -(k2 + 1j * w * c2) * U[1]
+    return out
+
+
+def test_walking_beam_contact_force_psd_equals_seed003_printed_model():
+    beam = rv.vehicles.walking_beam()
+    f = np.linspace(0.1, 50.0, 2000)
+    v = 20.0
+    road = rv.road.PowerLaw.two_sided(S0=3.37e-6, w=2.0)
+    res = rv.analyze(beam, road, speed=v, f=f, coherence=Isotropic())
+    H_sun = sun_walking_beam_frf(beam.parameters, 2 * np.pi * f)
+    # Sun's inputs are [xi1 (right), xi2 (left)]; build the same excitation in that order
+    S_in = excitation(road, f, v, [("R", 0.0, -0.65), ("L", 0.0, 0.65)],
+                      coherence=Isotropic()).data
+    S_sun = H_sun @ S_in @ np.conj(np.swapaxes(H_sun, 1, 2))
+    np.testing.assert_allclose(res.psd("tire.R.force"), S_sun[:, 0, 0].real, rtol=1e-9)
+    np.testing.assert_allclose(res.psd("tire.L.force"), S_sun[:, 1, 1].real, rtol=1e-9)
+    np.testing.assert_allclose(res.spectrum.csd("tire.R.force", "tire.L.force"), S_sun[:, 0, 1],
+                               rtol=1e-9, atol=1e-9 * np.abs(S_sun[:, 0, 1]).max())
+
+
+def test_quarter_car_undamped_frequencies_closed_form():
+    ms, mu, ks, kt = 4450.0, 550.0, 1000e3, 1750e3
+    car = rv.vehicles.quarter_car(ms=ms, mu=mu, ks=ks, kt=kt)
+    # ms mu w^4 - (ks mu + (ks + kt) ms) w^2 + ks kt = 0
+    w2 = np.roots([ms * mu, -(ks * mu + (ks + kt) * ms), ks * kt])
+    np.testing.assert_allclose(car.modes().undamped_hz, np.sort(np.sqrt(w2)) / (2 * np.pi),
+                               rtol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(rv.vehicles.MODELS))
+def test_damped_modes_match_characteristic_polynomial(name):
+    """Eigenvalues of the state matrix = roots of det(M s² + C s + K) (numpy roots of the
+    determinant sampled and fitted as a polynomial would be ill-conditioned, so use the
+    companion linearisation through scipy.linalg.eigvals of the pencil)."""
+    import scipy.linalg as sla
+
+    car = rv.vehicles.MODELS[name]()
+    n = car.n_dof
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-car.K, -car.C]])
+    B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), car.M]])
+    lam = sla.eigvals(A, B)
+    osc = lam[lam.imag > 1e-9 * np.abs(lam)]
+    modes = car.modes()
+    np.testing.assert_allclose(np.sort(np.abs(osc)) / (2 * np.pi),
+                               np.sort(modes.frequency_hz[modes.damping_ratio < 1]), rtol=1e-8)
+
+
+def test_assembly_errors_name_parameter_and_value():
+    asm = Assembly()
+    with pytest.raises(ValueError, match="body.mass: must be > 0, got -1.0"):
+        asm.add_body("body", mass=-1.0)
+    with pytest.raises(TypeError, match="body.mass: must be a real number"):
+        asm.add_body("body", mass="heavy")
+    with pytest.raises(ValueError, match="body.mass: must be > 0, got nan"):
+        asm.add_body("body", mass=float("nan"))
+    asm.add_body("body", mass=100.0)
+    with pytest.raises(ValueError, match="stroke.k: must be >= 0, got -5.0"):
+        asm.add_spring_damper("stroke", "body", None, k=-5.0)
+    with pytest.raises(ValueError, match="unknown body 'axle'"):
+        asm.add_tire("W", ("axle", 0, 0), k=1e5)
+    with pytest.raises(ValueError, match="add at least one tire"):
+        asm.build()
+    with pytest.raises(ValueError, match="ks: must be > 0|stroke.W.k: must be >= 0"):
+        rv.vehicles.quarter_car(ks=-5)
+    with pytest.raises(ValueError, match="tire.W.k: must be > 0, got 0"):
+        rv.vehicles.quarter_car(kt=0)
+
+
+def test_singular_assembly_is_reported():
+    asm = Assembly()
+    asm.add_body("body", mass=100.0, pitch_inertia=10.0)
+    asm.add_tire("W", "body", k=1e5)  # nothing restrains the pitch
+    with pytest.raises(ValueError, match="singular"):
+        asm.build()
+
+
+def test_from_matrices_validates():
+    w = [Wheel("W", 0.0, 0.0, 1e5, 0.0, "q", 1e3)]
+    good = dict(M=[[1.0]], C=[[10.0]], K=[[1e5]], Kf=[[1e5]], Cf=[[0.0]], wheels=w)
+    assert isinstance(VehicleModel.from_matrices(**good), VehicleModel)
+    with pytest.raises(ValueError, match="M: must be square"):
+        VehicleModel.from_matrices(**{**good, "M": [[1.0, 0.0]]})
+    with pytest.raises(ValueError, match="K: must be symmetric"):
+        VehicleModel.from_matrices(**{**good, "M": np.eye(2), "C": np.eye(2),
+                                      "K": [[1.0, 2.0], [0.0, 1.0]], "Kf": [[1e5], [0]],
+                                      "Cf": [[0], [0]]})
+    with pytest.raises(ValueError, match="C: contains NaN"):
+        VehicleModel.from_matrices(**{**good, "C": [[np.nan]]})
+    with pytest.raises(ValueError, match="M: must be positive definite"):
+        VehicleModel.from_matrices(**{**good, "M": [[-1.0]]})
+
+
+def test_library_models_document_outputs(library_model):
+    labels = library_model.outputs.labels
+    assert "body.accel" in labels
+    for w in library_model.wheel_names:
+        assert f"tire.{w}.force" in labels and f"tire.{w}.rel_load" in labels
+    assert all(v > 0 for v in library_model.static_loads.values())
+
+
+def test_tandem_truck_geometry_and_statics():
+    truck = rv.vehicles.tandem_truck()
+    assert truck.wheel_names == ("1L", "1R", "2L", "2R", "3L", "3R")
+    loads = truck.static_loads
+    p = truck.parameters
+    assert sum(loads.values()) == pytest.approx(p["total_mass"] * G_ACCEL, rel=1e-10)
+    body = p["total_mass"] - 2 * p["m_tire_front"] - 4 * p["m_tire_rear"]
+    front = (p["front_share"] * body + 2 * p["m_tire_front"]) * G_ACCEL
+    assert loads["1L"] + loads["1R"] == pytest.approx(front, rel=1e-10)
+    assert loads["2L"] == pytest.approx(loads["3L"], rel=1e-10)  # walking beam equalises
+    assert truck.n_dof == 8
