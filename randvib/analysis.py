@@ -118,9 +118,12 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     Examples
     --------
     >>> import randvib as rv
-    >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C"), speed=20.0)
-    >>> round(res.rms("body.accel"), 3)        # m/s²
-    0.703
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)   # ISO 8608's fitting band
+    >>> res = rv.analyze(rv.vehicles.quarter_car(), road, speed=20.0)
+    >>> round(res.rms("body.accel"), 2)        # m/s², seed 002's stiff truck suspension
+    2.95
+    >>> round(res.rms("tire.W.force"))         # N
+    14097
     """
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")

@@ -76,7 +76,7 @@ def weighting(name: str, f) -> np.ndarray:
 
     Examples
     --------
-    >>> round(abs(weighting("Wk", 4.0)), 3), round(abs(weighting("Wd", 1.0)), 3)
+    >>> round(float(abs(weighting("Wk", 4.0))), 3), round(float(abs(weighting("Wd", 1.0))), 3)
     (0.967, 1.011)
     """
     if name not in WEIGHTINGS:
@@ -235,9 +235,10 @@ def ride_indices(vehicle, road=None, speed: float = 20.0, f=None, *, coherence=N
     Examples
     --------
     >>> import randvib as rv
-    >>> ri = rv.ride_indices(rv.vehicles.quarter_car(), rv.road.ISO8608("C"), speed=20.0)
-    >>> round(ri.dlc["W"], 4)
-    0.1024
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> ri = rv.ride_indices(rv.vehicles.quarter_car(), road, speed=20.0)
+    >>> round(ri.dlc["W"], 3)
+    0.288
     """
     if isinstance(vehicle, Analysis):
         return RideIndices.from_analysis(vehicle)

@@ -40,8 +40,8 @@ class Spectrum:
     --------
     >>> import numpy as np
     >>> f = np.linspace(0.0, 10.0, 101)
-    >>> s = Spectrum(f, np.full(f.size, 2.0), ["x"], units="m")
-    >>> round(s.rms("x") ** 2, 12)   # variance = integral of G over f
+    >>> s = Spectrum(f, np.full(f.size, 2.0), ["x"], units="m")   # band-limited white noise
+    >>> round(s.rms("x", warn=False) ** 2, 12)   # variance = integral of G over f
     20.0
     """
 
@@ -290,8 +290,9 @@ class Spectrum:
                     which = "above" if not (up < -1.0) else "below"
                     slope = up if which == "above" else low
                     msg = (f"{label}: its PSD does not integrate {which} the grid {grid} "
-                           f"(log-log slope {slope:.2f} there), so the variance depends on the "
-                           "grid's end; band-limit the road (n_min/n_max) or widen the grid")
+                           f"(log-log slope {slope:.2f} there), so the variance depends on where "
+                           "the grid ends; widen the grid or, for a road input, band-limit the "
+                           "road (n_min/n_max)")
                 else:
                     msg = (f"{label}: the frequency grid {grid} leaves about "
                            f"{100 * tail:.1f} % of its variance outside; widen the grid")

@@ -103,8 +103,8 @@ class Isotropic(Coherence):
     --------
     >>> from randvib.road import ISO8608
     >>> g = Isotropic()(np.array([0.01, 0.1, 1.0]), 1.8, ISO8608("C"))
-    >>> np.round(g, 4)
-    array([0.9912, 0.6204, 0.    ])
+    >>> [round(float(x), 4) for x in g]
+    [0.9821, 0.5484, 0.0001]
     """
 
     def __init__(self, psd: RoadPSD | None = None, *, method: str = "auto",

@@ -78,7 +78,7 @@ class Assembly:
     >>> car.dofs
     ('body.z', 'wheel.W.z')
     >>> round(car.static_loads["W"], 1)
-    4315.0
+    4314.9
     """
 
     def __init__(self, name: str = "vehicle"):

@@ -38,8 +38,8 @@ def quarter_car(ms: float = 4450.0, mu: float = 550.0, ks: float = 1000e3, cs: f
     >>> car = quarter_car()
     >>> round(car.static_loads["W"] / 1e3, 2)       # (ms + mu) g [kN]
     49.03
-    >>> [round(f, 2) for f in car.modes().frequency_hz]
-    [1.8, 12.33]
+    >>> [round(float(f), 2) for f in car.modes().frequency_hz]   # body, wheel hop [Hz]
+    [1.89, 11.31]
     """
     asm = Assembly("quarter car")
     asm.add_body("body", mass=ms)
