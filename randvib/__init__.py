@@ -6,7 +6,7 @@ Conventions: SI units; one-sided PSDs per Hz (per cycle/m in space); time depend
 
 from importlib.metadata import PackageNotFoundError, version
 
-from . import ride, road, vehicle, vehicles, warnings
+from . import ride, road, timedomain, vehicle, vehicles, warnings
 from .analysis import Analysis, analyze, default_frequency_grid
 from .ride import RideIndices, ride_indices
 from .spectra import Spectrum
@@ -26,6 +26,7 @@ __all__ = [
     "ride",
     "ride_indices",
     "road",
+    "timedomain",
     "vehicle",
     "vehicles",
     "warnings",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 __all__ = [
     "GridResolutionWarning",
+    "NumericalStabilityWarning",
     "PhysicsWarning",
     "RandvibWarning",
     "VarianceTruncationWarning",
@@ -20,6 +21,10 @@ class GridResolutionWarning(RandvibWarning):
 
 class VarianceTruncationWarning(RandvibWarning):
     """A finite frequency grid leaves a meaningful share of a variance outside its range."""
+
+
+class NumericalStabilityWarning(RandvibWarning):
+    """A time step beyond the stability limit of a conditionally stable integration scheme."""
 
 
 class PhysicsWarning(RandvibWarning):

@@ -11,6 +11,8 @@ from .coherence import (
     Uncorrelated,
 )
 from .excitation import WheelPosition, excitation, track_coherence_matrix
+from .joints import SHAPES, Joints
+from .profile import ISOClassEstimate, Profile, estimate_iso_class, iri, synthesize, welch_psd
 from .psd import (
     GBT7031,
     ISO8608,
@@ -18,6 +20,7 @@ from .psd import (
     BandLimitedPowerLaw,
     DampedCosine,
     ExponentialPiecewise,
+    FilteredWhiteNoise,
     FirstOrderRational,
     Gillespie,
     KimKawatani,
@@ -34,19 +37,24 @@ __all__ = [
     "GBT7031",
     "ISO8608",
     "ISO_CLASS_MEANS",
+    "SHAPES",
     "BandLimitedPowerLaw",
     "Coherence",
     "DampedCosine",
     "Empirical",
     "ExponentialPiecewise",
+    "FilteredWhiteNoise",
     "FirstOrderRational",
     "FullyCorrelated",
     "Gillespie",
+    "ISOClassEstimate",
     "Isotropic",
+    "Joints",
     "KimKawatani",
     "Parkhilovskii",
     "PiecewisePowerLaw",
     "PowerLaw",
+    "Profile",
     "RationalCoherence",
     "RoadPSD",
     "SayersPower",
@@ -55,7 +63,11 @@ __all__ = [
     "Shift",
     "Uncorrelated",
     "WheelPosition",
+    "estimate_iso_class",
     "excitation",
+    "iri",
     "iso_class",
+    "synthesize",
     "track_coherence_matrix",
+    "welch_psd",
 ]

@@ -23,6 +23,7 @@ __all__ = [
     "BandLimitedPowerLaw",
     "DampedCosine",
     "ExponentialPiecewise",
+    "FilteredWhiteNoise",
     "FirstOrderRational",
     "Gillespie",
     "KimKawatani",
@@ -471,3 +472,43 @@ class KimKawatani(RoadPSD):
 
     def _describe(self):
         return f"alpha={self.alpha} cm^2/(m/cycle), beta={self.beta}, n={self.exponent}"
+
+
+class FilteredWhiteNoise(RoadPSD):
+    """First-order filtered white noise (seed 002 eq. 3): ``Gd(n) = Gd0 n0² / (n² + n00²)``.
+
+    The road of ``xi' = -2 pi n00 xi + 2 pi n0 sqrt(Gd0) w(x)`` (``w`` unit white noise in
+    space; the prime is d/dx): the ``w = 2`` power law ``Gd0 (n/n0)^-2`` above the cut-off
+    ``n00`` [cycles/m], levelling off below it. At speed ``v`` the temporal cut-off is
+    ``f0 = n00 v`` and ``G(f) = Gd0 n0² v / (f² + f0²)``, seed 002's
+    ``x' = -2 pi f0 x + 2 pi n0 sqrt(Gd0 v) w(t)``. Its variance is ``pi Gd0 n0² / (2 n00)``.
+
+    Parameters
+    ----------
+    Gd0 : float
+        Level of the power-law part at ``n0`` [m³] (e.g. an ISO class mean).
+    n00 : float
+        Cut-off spatial frequency [cycles/m]; 0.011 (ISO 8608's lowest) by default.
+    n0 : float
+        Reference spatial frequency [cycles/m], 0.1.
+    """
+
+    finite_at_zero = True
+
+    def __init__(self, Gd0: float, n00: float = 0.011, n0: float = 0.1, *, n_min=None,
+                 n_max=None):
+        self.Gd0 = check_positive("Gd0", Gd0)
+        self.n00 = check_positive("n00", n00)
+        self.n0 = check_positive("n0", n0)
+        self._set_band(n_min, n_max)
+
+    def _gd(self, n):
+        return self.Gd0 * self.n0 ** 2 / (n ** 2 + self.n00 ** 2)
+
+    @property
+    def variance_total(self) -> float:
+        """Profile variance over all n >= 0 without band limits [m²]."""
+        return np.pi * self.Gd0 * self.n0 ** 2 / (2.0 * self.n00)
+
+    def _describe(self):
+        return f"Gd0={self.Gd0:.4g} m^3, n00={self.n00}, n0={self.n0}"

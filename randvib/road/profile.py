@@ -1,0 +1,420 @@
+"""Road profiles: synthesis from a PSD model (one or more coherent tracks), Welch PSD estimate,
+ISO 8608 class estimation and the International Roughness Index (IRI).
+
+Synthesis methods (``method=``), all reproducible through ``rng``:
+
+``"harmonic"``
+    Deterministic amplitudes and random phases (seed 000 eq. 15–17):
+    ``xi(x) = sum_k sqrt(2 Gd(n_k) dn) cos(2 pi n_k x + phi_k)`` with ``phi_k`` uniform; for
+    several tracks the spectral-representation form of Shinozuka & Deodatis (1991):
+    ``xi_j = sum_m sum_k |L_jm| sqrt(2 dn) cos(2 pi n_k x + arg L_jm + phi_mk)`` with
+    ``L L^H = Gamma(n_k) Gd(n_k)``.
+``"gaussian"``
+    Harmonic superposition with Gaussian amplitudes (seed 001 eq. 42, with the variance
+    reconstructed so that the one-sided PSD equals the model): complex Gaussian coefficients
+    ``Z_k`` with ``E[Z Z^H] = 2 dn Gamma Gd``, ``xi = Re sum_k Z_k e^{i 2 pi n_k x}``.
+``"ifft"``
+    The Gaussian form on the FFT grid ``n_k = k / length``, evaluated by an inverse real FFT
+    (fast for long profiles; periodic with period ``length``).
+``"filtered-white-noise"``
+    Seed 002 eq. 3 for a :class:`~randvib.road.psd.FilteredWhiteNoise` road, discretised
+    exactly: ``xi_{i+1} = e^{-2 pi n00 dx} xi_i + sigma sqrt(1 - e^{-4 pi n00 dx}) eps_i``
+    (the Ornstein–Uhlenbeck process sampled without error), single or uncorrelated tracks.
+
+The harmonic methods use ``n_harmonics`` frequencies, one per equal band of the synthesis
+range, jittered uniformly inside its band (so that the profile does not repeat).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+from scipy import signal
+
+from .._validate import check_finite_array, check_positive
+from ..spectra import Spectrum
+from .coherence import Coherence, FullyCorrelated, Uncorrelated
+from .excitation import track_coherence_matrix
+from .psd import ISO8608, FilteredWhiteNoise, RoadPSD, iso_class
+
+__all__ = [
+    "ISOClassEstimate",
+    "Profile",
+    "estimate_iso_class",
+    "iri",
+    "synthesize",
+    "welch_psd",
+]
+
+_TWO_PI = 2.0 * np.pi
+METHODS = ("harmonic", "gaussian", "ifft", "filtered-white-noise")
+
+
+@dataclass
+class Profile:
+    """Road heights on a uniform grid: ``heights[j, i]`` at ``x[i]`` on track ``j`` [m].
+
+    ``track_y`` are the tracks' lateral positions [m] (y to the left). ``n_band`` is the
+    spatial-frequency band [cycles/m] the synthesis covered (None for measured profiles).
+    """
+
+    x: np.ndarray
+    heights: np.ndarray
+    track_y: tuple[float, ...] = (0.0,)
+    n_band: tuple[float, float] | None = None
+    method: str = "measured"
+    meta: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.x = check_finite_array("x", self.x, ndim=1)
+        h = check_finite_array("heights", self.heights)
+        if h.ndim == 1:
+            h = h[None, :]
+        if h.ndim != 2 or h.shape[1] != self.x.size:
+            raise ValueError(f"heights: expected shape (tracks, {self.x.size}), got {h.shape}")
+        self.heights = h
+        if len(self.track_y) != h.shape[0]:
+            raise ValueError(f"track_y: expected {h.shape[0]} entries, got {len(self.track_y)}")
+        _uniform_spacing(self.x)
+
+    @property
+    def dx(self) -> float:
+        """Sample spacing [m]."""
+        return float(self.x[1] - self.x[0])
+
+    @property
+    def length(self) -> float:
+        """Profile length [m]."""
+        return float(self.x[-1] - self.x[0])
+
+    def welch(self, nperseg: int | None = None) -> Spectrum:
+        """Welch estimate of the tracks' spectral matrix, one-sided per cycle/m.
+
+        The returned :class:`Spectrum`'s frequency axis is the spatial frequency ``n``
+        [cycles/m] and its data are m³ (m²/(cycle/m)); cross-spectra follow randvib's
+        ``E[A conj(B)]`` convention.
+        """
+        return welch_psd(self.heights, self.dx, nperseg=nperseg,
+                         labels=[f"track{j}" for j in range(self.heights.shape[0])])
+
+    def iri(self, track: int = 0) -> float:
+        """International Roughness Index of one track [m/km]."""
+        return iri(self.heights[track], self.dx)
+
+    def iso_class(self, track: int = 0) -> ISOClassEstimate:
+        """ISO 8608 class estimate of one track."""
+        return estimate_iso_class(self.heights[track], self.dx)
+
+    def at(self, s, track: int = 0) -> np.ndarray:
+        """Heights [m] of ``track`` at positions ``s`` [m] (linear interpolation)."""
+        return np.interp(s, self.x, self.heights[track])
+
+
+def _uniform_spacing(x: np.ndarray, name: str = "x") -> float:
+    if x.size < 2:
+        raise ValueError(f"{name}: a profile needs at least two samples")
+    d = np.diff(x)
+    if np.any(d <= 0):
+        raise ValueError(f"{name}: positions must be strictly increasing")
+    if np.abs(d - d.mean()).max() > 1e-6 * d.mean():
+        raise ValueError(
+            f"{name}: spacing must be uniform (min {d.min():.6g} m, max {d.max():.6g} m); "
+            "resample the profile first"
+        )
+    return float(d.mean())
+
+
+def _factor(G: np.ndarray) -> np.ndarray:
+    """``L`` with ``L L^H = G`` for Hermitian PSD ``G`` (nk, T, T) (eigen-based: allows rank
+    deficiency, e.g. fully correlated or shifted tracks)."""
+    lam, V = np.linalg.eigh(G)
+    return V * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]
+
+
+def synthesize(road: RoadPSD, length: float, dx: float, rng=None, *, method: str = "ifft",
+               tracks: Sequence[float] | None = None, coherence: Coherence | None = None,
+               n_min: float | None = None, n_max: float | None = None,
+               n_harmonics: int = 2000, joints=None) -> Profile:
+    """Synthesize a random road profile whose one-sided PSD is ``road`` [m³].
+
+    Parameters
+    ----------
+    road : RoadPSD
+        Target PSD ``Gd(n)`` (one-sided per cycle/m).
+    length : float
+        Profile length [m].
+    dx : float
+        Sample spacing [m].
+    rng : numpy.random.Generator or int, optional
+        Random source (a seed is turned into ``numpy.random.default_rng(seed)``).
+    method : {"ifft", "harmonic", "gaussian", "filtered-white-noise"}
+        See the module docstring.
+    tracks : sequence of float, optional
+        Lateral positions of parallel tracks [m] (default one track at 0).
+    coherence : Coherence, optional
+        Coherence between tracks (default fully correlated); the complex ``Shift`` works too.
+    n_min, n_max : float, optional
+        Synthesis band [cycles/m]; default: the road's band limits, else
+        ``[1/length, 1/(2 dx)]``.
+    n_harmonics : int
+        Number of harmonics of the ``"harmonic"`` and ``"gaussian"`` methods.
+    joints : Joints, optional
+        Periodic slab joints (:class:`~randvib.road.joints.Joints`) added to every track.
+
+    Returns
+    -------
+    Profile
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from randvib.road import ISO8608
+    >>> prof = synthesize(ISO8608("C"), length=2000.0, dx=0.1, rng=1)
+    >>> prof.iso_class().road_class
+    'C'
+    """
+    length = check_positive("length", length)
+    dx = check_positive("dx", dx)
+    if dx >= length / 2:
+        raise ValueError(f"dx: must be much smaller than length={length!r}, got {dx!r}")
+    if method not in METHODS:
+        raise ValueError(f"method: must be one of {METHODS}, got {method!r}")
+    rng = np.random.default_rng(rng)
+    tracks = (0.0,) if tracks is None else tuple(float(y) for y in tracks)
+    coherence = FullyCorrelated() if coherence is None else coherence
+    nx = int(np.floor(length / dx)) + 1
+    x = np.arange(nx) * dx
+    lo = n_min if n_min is not None else (road.n_min or 1.0 / length)
+    hi = n_max if n_max is not None else (road.n_max or 0.5 / dx)
+    hi = min(hi, 0.5 / dx)
+    lo = max(lo, 1.0 / length) if method != "filtered-white-noise" else lo
+    if lo >= hi:
+        raise ValueError(f"n_min: synthesis band [{lo:.4g}, {hi:.4g}] cycles/m is empty")
+
+    if method == "filtered-white-noise":
+        heights = _filtered_white_noise(road, nx, dx, len(tracks), coherence, rng)
+    elif method == "ifft":
+        heights = _ifft(road, nx, dx, tracks, coherence, rng, lo, hi)
+    else:
+        n_harmonics = int(n_harmonics)
+        if n_harmonics < 1:
+            raise ValueError(f"n_harmonics: must be >= 1, got {n_harmonics}")
+        edges = np.linspace(lo, hi, n_harmonics + 1)
+        dn = edges[1] - edges[0]
+        nk = edges[:-1] + rng.uniform(0.0, 1.0, n_harmonics) * dn
+        G = _track_matrix(road, nk, tracks, coherence)            # (nk, T, T)
+        if method == "harmonic":
+            L = _factor(G)                                          # (nk, T, T)
+            phi = rng.uniform(0.0, _TWO_PI, (n_harmonics, len(tracks)))
+            Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, np.exp(1j * phi))
+        else:
+            L = _factor(G)
+            e = (rng.normal(size=(n_harmonics, len(tracks)))
+                 + 1j * rng.normal(size=(n_harmonics, len(tracks)))) / np.sqrt(2.0)
+            Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, e)
+        heights = _harmonic_sum(x, nk, Z)
+    prof = Profile(x, heights, tracks, (float(lo), float(hi)), method,
+                   {"road": repr(road), "coherence": repr(coherence)})
+    if joints is not None:
+        prof.heights = prof.heights + joints.profile(x)[None, :]
+        prof.meta["joints"] = repr(joints)
+    return prof
+
+
+def _track_matrix(road, n, tracks, coherence) -> np.ndarray:
+    gd = road(n)
+    gam = track_coherence_matrix(n, np.asarray(tracks), coherence, road)
+    return gam * gd[:, None, None]
+
+
+def _harmonic_sum(x: np.ndarray, nk: np.ndarray, Z: np.ndarray, chunk: int = 2048):
+    """``Re sum_k Z_k e^{i 2 pi n_k x}`` for every track on the uniform grid ``x``.
+
+    Chunked over x; with ``x = x_s + m dx`` the sum is ``W @ (e^{i 2 pi n x_s} Z)`` where
+    ``W[m, k] = e^{i 2 pi n_k m dx}`` is computed once (a matrix product per chunk).
+    """
+    out = np.empty((Z.shape[1], x.size))
+    dx = x[1] - x[0] if x.size > 1 else 1.0
+    m = np.arange(min(chunk, x.size))
+    W = np.exp(1j * _TWO_PI * np.outer(m * dx, nk))                 # (chunk, nk)
+    for s in range(0, x.size, chunk):
+        e = min(s + chunk, x.size)
+        base = np.exp(1j * _TWO_PI * nk * x[s])[:, None] * Z         # (nk, T)
+        out[:, s:e] = (W[:e - s] @ base).real.T
+    return out
+
+
+def _ifft(road, nx, dx, tracks, coherence, rng, lo, hi):
+    nfft = int(2 ** np.ceil(np.log2(nx)))
+    n = np.fft.rfftfreq(nfft, dx)
+    dn = n[1]
+    band = (n >= lo) & (n <= hi) & (np.arange(n.size) < nfft // 2)  # no Nyquist bin
+    T = len(tracks)
+    coef = np.zeros((T, n.size), complex)
+    if np.any(band):
+        G = _track_matrix(road, n[band], tracks, coherence)
+        L = _factor(G)
+        e = (rng.normal(size=(band.sum(), T)) + 1j * rng.normal(size=(band.sum(), T))) / np.sqrt(2)
+        Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, e)     # (nk, T)
+        coef[:, band] = Z.T
+    # xi = Re sum_k Z_k e^{i 2 pi n_k x}: irfft(c) = (1/N) sum ... -> scale by N/2 for k>0
+    heights = np.fft.irfft(coef * (nfft / 2.0), n=nfft, axis=1)[:, :nx]
+    return heights
+
+
+def _filtered_white_noise(road, nx, dx, T, coherence, rng):
+    if not isinstance(road, FilteredWhiteNoise):
+        raise ValueError(
+            "method: 'filtered-white-noise' synthesises a FilteredWhiteNoise road "
+            f"(seed 002 eq. 3), got {road!r}"
+        )
+    if T > 1 and not isinstance(coherence, FullyCorrelated | Uncorrelated):
+        raise ValueError("coherence: 'filtered-white-noise' supports only fully correlated or "
+                         "uncorrelated tracks; use method='ifft' for a coherence model")
+    rho = np.exp(-_TWO_PI * road.n00 * dx)
+    sigma = np.sqrt(road.variance_total)
+    ntr = 1 if isinstance(coherence, FullyCorrelated) else T
+    eps = rng.normal(size=(ntr, nx))
+    drive = sigma * np.sqrt(1.0 - rho ** 2) * eps
+    drive[:, 0] = sigma * eps[:, 0]          # start in the stationary distribution
+    out = signal.lfilter([1.0], [1.0, -rho], drive, axis=1)
+    return np.repeat(out, T, axis=0) if ntr == 1 else out
+
+
+# ---------------------------------------------------------------------- analysis
+
+def welch_psd(heights, dx: float, *, nperseg: int | None = None,
+              labels: Sequence[str] | None = None) -> Spectrum:
+    """Welch estimate (Hann window, 50 % overlap) of one or more profiles, per cycle/m.
+
+    ``heights`` (nx,) or (tracks, nx) [m] sampled every ``dx`` [m]. Returns a
+    :class:`Spectrum` on spatial frequency ``n`` [cycles/m] (its ``f`` axis) with data in
+    m³, one-sided; cross-spectra ``E[A conj(B)]`` (the conjugate of ``scipy.signal.csd``).
+    ``nperseg`` defaults to the largest power of two not above an eighth of the record.
+    """
+    h = check_finite_array("heights", heights)
+    if h.ndim == 1:
+        h = h[None, :]
+    dx = check_positive("dx", dx)
+    nx = h.shape[1]
+    if nperseg is None:
+        nperseg = int(2 ** np.floor(np.log2(max(nx // 8, 16))))
+    nperseg = min(int(nperseg), nx)
+    T = h.shape[0]
+    n, _ = signal.welch(h[0], fs=1.0 / dx, nperseg=nperseg)
+    data = np.empty((n.size, T, T), complex)
+    for a in range(T):
+        for b in range(a, T):
+            _, pab = signal.csd(h[a], h[b], fs=1.0 / dx, nperseg=nperseg)
+            data[:, a, b] = np.conj(pab)
+            data[:, b, a] = pab
+    labels = labels or [f"track{j}" for j in range(T)]
+    return Spectrum(n, data, labels, units="m", check=False)
+
+
+@dataclass(frozen=True)
+class ISOClassEstimate:
+    """Fitted ``Gd(n0 = 0.1)`` [m³] (w = 2) of a profile and its ISO 8608 class."""
+
+    Gd0: float
+    road_class: str
+    n_band: tuple[float, float]
+
+    def road(self) -> ISO8608:
+        """The ISO 8608 class-mean road of the estimated class."""
+        return ISO8608(self.road_class)
+
+
+def estimate_iso_class(heights, dx: float, *, n_band=(0.011, 2.83),
+                       nperseg: int | None = None) -> ISOClassEstimate:
+    """ISO 8608 classification of a measured profile.
+
+    Fits ``Gd(n) = Gd0 (n/0.1)^-2`` to the Welch PSD over ``n_band`` [cycles/m] (ISO 8608's
+    0.011–2.83 cycles/m by default, restricted to what the record resolves) by least squares
+    in log–log with the slope fixed at -2, i.e. ``log Gd0 = mean(log Gd(n) + 2 log(n/0.1))``
+    over log-spaced frequency bins. Returns the value and the class.
+    """
+    h = check_finite_array("heights", heights, ndim=1)
+    spec = welch_psd(h, dx, nperseg=nperseg)
+    n, g = spec.f, spec.psd("track0")
+    lo, hi = max(n_band[0], 2 * n[1]), min(n_band[1], n[-1])
+    if lo >= hi:
+        raise ValueError(f"heights: the record resolves no part of the band {n_band} cycles/m")
+    edges = np.geomspace(lo, hi, 25)
+    vals = []
+    for a, b in itertools.pairwise(edges):
+        sel = (n >= a) & (n < b) & (g > 0)
+        if np.any(sel):
+            vals.append(np.mean(np.log(g[sel] * (n[sel] / 0.1) ** 2)))
+    Gd0 = float(np.exp(np.mean(vals)))
+    return ISOClassEstimate(Gd0, iso_class(Gd0), (float(lo), float(hi)))
+
+
+# ---------------------------------------------------------------------- IRI
+
+#: The IRI "golden car" (per unit sprung mass, Sayers 1995): k1 tire, k2 suspension [1/s²],
+#: c suspension [1/s], mu unsprung/sprung mass ratio; simulated at 80 km/h.
+GOLDEN_CAR = {"k1": 653.0, "k2": 63.3, "c": 6.0, "mu": 0.15, "speed": 80.0 / 3.6}
+
+
+def golden_car_matrices() -> tuple[np.ndarray, np.ndarray]:
+    """State matrices (A, B) of the golden car, states ``[zs, zs', zu, zu']``, input road."""
+    k1, k2, c, mu = (GOLDEN_CAR[k] for k in ("k1", "k2", "c", "mu"))
+    A = np.array([[0.0, 1.0, 0.0, 0.0], [-k2, -c, k2, c], [0.0, 0.0, 0.0, 1.0],
+                  [k2 / mu, c / mu, -(k1 + k2) / mu, -c / mu]])
+    B = np.array([0.0, 0.0, 0.0, k1 / mu])
+    return A, B
+
+
+def iri(heights, dx: float) -> float:
+    """International Roughness Index [m/km] of a profile sampled every ``dx`` [m].
+
+    Sayers (1995), "On the calculation of IRI from longitudinal road profile": the profile is
+    smoothed by a 250 mm moving average (when ``dx < 0.25`` m), its slope drives the golden
+    car (:data:`GOLDEN_CAR`) at 80 km/h with the exact (zero-order-hold on slope) transition
+    matrices, initialised with the slope over the first 11 m, and the IRI is the mean
+    rectified slope ``|zs' - zu'| / v`` in m/km. Works for any spacing; the profile must be
+    longer than 11 m.
+
+    Examples
+    --------
+    A straight ramp has no roughness:
+
+    >>> import numpy as np
+    >>> x = np.arange(0.0, 500.0, 0.25)
+    >>> round(iri(0.01 * x, 0.25), 9)
+    0.0
+    """
+    y = check_finite_array("heights", heights, ndim=1)
+    dx = check_positive("dx", dx)
+    if (y.size - 1) * dx <= 11.0:
+        raise ValueError(f"heights: IRI needs a profile longer than 11 m, got {(y.size - 1) * dx}")
+    base = round(0.25 / dx)
+    if base > 1:
+        kernel = np.ones(base) / base
+        y = np.convolve(y, kernel, mode="valid")
+    slope = np.diff(y) / dx
+    v = GOLDEN_CAR["speed"]
+    A, B = golden_car_matrices()
+    dt = dx / v
+    ST = sla.expm(A * dt)
+    PR = np.linalg.solve(A, (ST - np.eye(4)) @ B)
+    i11 = min(round(11.0 / dx), y.size - 1)
+    s0 = (y[i11] - y[0]) / (i11 * dx)
+    x0 = np.array([s0, 0.0, s0, 0.0])
+    # x_{k+1} = ST x_k + PR u_k, output zs' - zu' = x[0] - x[2]; run through lfilter per mode
+    lam, V = np.linalg.eig(ST)
+    Vinv = np.linalg.inv(V)
+    g = Vinv @ PR
+    w0 = Vinv @ x0
+    cvec = V[0] - V[2]
+    out = np.zeros(slope.size, complex)
+    for k in range(4):
+        wk, _ = signal.lfilter([g[k]], [1.0, -lam[k]], slope, zi=np.array([lam[k] * w0[k]]))
+        out += cvec[k] * wk
+    rs = np.abs(out.real)
+    return float(1000.0 * rs.mean())
