@@ -194,16 +194,33 @@ class RideIndices:
         return "\n".join(lines)
 
     @classmethod
-    def from_analysis(cls, res: Analysis) -> RideIndices:
-        """Compute the indices from an :class:`~randvib.analysis.Analysis` result."""
+    def from_analysis(cls, res: Analysis, lines=None) -> RideIndices:
+        """Compute the indices from an :class:`~randvib.analysis.Analysis` result.
+
+        ``lines`` (a :class:`~randvib.periodic.LineSpectrum`, e.g. of slab joints) adds its
+        periodic mean squares to the random ones; lift-off probability and the damage factor
+        then treat the combined load as Gaussian with the combined sigma (an approximation:
+        the periodic part is not Gaussian).
+        """
         sp = res.spectrum
 
+        def var(label):
+            v = sp.variance(label)
+            if lines is not None and label in lines.labels:
+                v += lines.variance(label)
+            return v
+
         def rms(label):
-            return sp.rms(label) if label in sp else None
+            return float(np.sqrt(var(label))) if label in sp else None
 
         seat = "seat.accel" if "seat.accel" in sp else "body.accel"
-        aw = weighted_rms(sp.f, sp.psd(seat), "Wk") if seat in sp else float("nan")
-        strokes = {lab.split(".", 1)[1] if "." in lab else lab: sp.rms(lab)
+        aw = float("nan")
+        if seat in sp:
+            aw2 = weighted_rms(sp.f, sp.psd(seat), "Wk") ** 2
+            if lines is not None and seat in lines.labels:
+                aw2 += lines.weighted_variance(seat, lambda f: weighting("Wk", f))
+            aw = float(np.sqrt(aw2))
+        strokes = {lab.split(".", 1)[1] if "." in lab else lab: rms(lab)
                    for lab in sp.labels if lab.startswith("stroke")}
         force, dlc, lift, dmg = {}, {}, {}, {}
         P0 = res.vehicle.static_loads
@@ -211,7 +228,7 @@ class RideIndices:
             label = f"tire.{w}.force"
             if label not in sp:
                 continue
-            sigma = sp.rms(label)
+            sigma = rms(label)
             force[w] = sigma
             dlc[w] = sigma / P0[w]
             lift[w] = liftoff_probability(dlc[w])
@@ -226,11 +243,14 @@ class RideIndices:
         )
 
 
-def ride_indices(vehicle, road=None, speed: float = 20.0, f=None, *, coherence=None) -> RideIndices:
+def ride_indices(vehicle, road=None, speed: float = 20.0, f=None, *, coherence=None,
+                 joints=None) -> RideIndices:
     """Ride and road-load indices of ``vehicle`` on ``road`` at ``speed`` [m/s].
 
-    ``vehicle`` may also be an :class:`~randvib.analysis.Analysis` result (then the other
-    arguments are ignored). See :class:`RideIndices` for the fields.
+    ``vehicle`` may also be an :class:`~randvib.analysis.Analysis` result (then ``road``,
+    ``speed``, ``f`` and ``coherence`` are ignored). ``joints`` (a
+    :class:`~randvib.road.Joints`) adds the periodic response of slab joints to the random one
+    (:func:`randvib.periodic.periodic_response`). See :class:`RideIndices` for the fields.
 
     Examples
     --------
@@ -240,8 +260,15 @@ def ride_indices(vehicle, road=None, speed: float = 20.0, f=None, *, coherence=N
     >>> round(ri.dlc["W"], 3)
     0.288
     """
-    if isinstance(vehicle, Analysis):
-        return RideIndices.from_analysis(vehicle)
-    if road is None:
-        raise ValueError("road: a road PSD model is required, e.g. rv.road.ISO8608('C')")
-    return RideIndices.from_analysis(analyze(vehicle, road, speed, f, coherence=coherence))
+    from .periodic import periodic_response
+
+    res = vehicle if isinstance(vehicle, Analysis) else None
+    if res is None:
+        if road is None:
+            raise ValueError("road: a road PSD model is required, e.g. rv.road.ISO8608('C')")
+        res = analyze(vehicle, road, speed, f, coherence=coherence)
+    lines = None
+    if joints is not None:
+        lines = periodic_response(res.vehicle, joints, res.speed, f_max=float(res.f[-1]),
+                                  outputs=list(res.spectrum.labels))
+    return RideIndices.from_analysis(res, lines)

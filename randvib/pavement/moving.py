@@ -1,0 +1,297 @@
+"""Pavement response to moving stochastic wheel loads in the follow-up (moving) frame.
+
+A load ``P(t) = P0 + P_dyn(t)`` moving at speed ``v`` is fixed in the follow-up coordinate
+``xi = x - v t`` (seed 003 eq. 110), where the response is stationary (eq. 111–115). Its
+frequency response (eq. 119) in Fourier form, for a model with dynamic stiffness
+``D(kappa, Omega)``, is
+
+    H(xi, w) = (1/2 pi) integral e^{i kappa xi} q(kappa) / D(kappa, w - kappa v) d kappa,
+
+(2-D for a plate, with ``e^{i (kx xi + ky y)}`` and ``1/(2 pi)²``), since a material point sees
+the moving harmonic load at the Doppler-shifted frequency ``w - kappa v``. It is evaluated as
+a trapezoidal sum on a uniform wavenumber grid, directly at the requested points (a matrix
+product over all frequencies at once); the grid is chosen from the model's length scale and
+checked by repeating the sum on a grid twice as fine (a :class:`GridResolutionWarning` when
+they disagree).
+
+With several wheels at offsets ``x_j`` (and ``y_j``), ``H_j(xi) = H(xi - x_j)`` and
+
+* mean (eq. 112): ``E[u(xi)] = sum_j P0_j H_j(xi, 0)``;
+* PSD (eq. 120): ``G_u(xi, f) = sum_jk H_j G_P,jk conj(H_k)``;
+* variance (eq. 122): ``integral G_u df``.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import special
+
+from .._validate import as_frequency_grid, check_finite_array, check_speed
+from ..spectra import Spectrum
+from ..warnings import GridResolutionWarning, PhysicsWarning
+from .models import BeamOnFoundation, PlateOnFoundation
+
+__all__ = ["MovingResponse", "follow_up_frf", "moving_response", "wavenumber_grid"]
+
+_TWO_PI = 2.0 * np.pi
+
+
+def wavenumber_grid(model, n: int | None = None, kappa_max: float | None = None,
+                    x_extent: float = 0.0) -> np.ndarray:
+    """A symmetric uniform wavenumber grid [rad/m] for ``model``.
+
+    Default ``kappa_max = 40 / L`` with ``L`` the model's length scale (1/beta for the beam,
+    the radius of relative stiffness for the plate), and ``n`` points (4096 for the beam, 512
+    per axis for the plate) — the implied spatial period ``2 pi / d kappa`` is also made at
+    least twice the extent of the requested points plus 30 L (the response must have decayed
+    within half a period; :func:`follow_up_frf` checks it).
+    """
+    L = model.length_scale()
+    kmax = 40.0 / L if kappa_max is None else float(kappa_max)
+    n = (4096 if model.dims == 1 else 512) if n is None else int(n)
+    dk_needed = _TWO_PI / (2.0 * x_extent + 30.0 * L)
+    if 2 * kmax / n > dk_needed:
+        n = int(np.ceil(2 * kmax / dk_needed))
+        n += n % 2
+    return (np.arange(n) - n / 2 + 0.5) * (2 * kmax / n)
+
+
+def _beam_frf(model, x, omega, v, quantity, kap):
+    dk = kap[1] - kap[0]
+    q = model.quantity_factor(quantity, kap)
+    G = q[None, :] / model.dynamic_stiffness(kap[None, :], omega[:, None] - kap[None, :] * v)
+    E = np.exp(1j * np.outer(kap, x))                                  # (nk, nx)
+    H = (dk / _TWO_PI) * (G @ E)                                        # (nf, nx)
+    if quantity in ("moment", "strain"):
+        # q/D -> (q/EI) kappa^-4 ~ kappa^-2 beyond the grid: add the tail analytically,
+        # (1/pi) int_K^inf cos(kappa x)/kappa² d kappa = cos(K x)/K - |x| (pi/2 - Si(K|x|))
+        K = kap[-1] + dk / 2
+        scale = float(model.quantity_factor(quantity, 1.0)) / model.EI
+        ax = np.abs(x)
+        si, _ = special.sici(K * ax)
+        H = H + scale / np.pi * (np.cos(K * ax) / K - ax * (np.pi / 2 - si))[None, :]
+    return H
+
+
+def _plate_frf(model, x, y, omega, v, quantity, kx, ky):
+    dkx, dky = kx[1] - kx[0], ky[1] - ky[0]
+    out = np.empty((omega.size, x.size), complex)
+    Ex = np.exp(1j * np.outer(kx, x))
+    ey = np.exp(1j * ky * y)
+    q = model.quantity_factor(quantity, kx[:, None], ky[None, :])     # (nkx, nky)
+    for i, w in enumerate(omega):
+        Om = w - kx * v
+        G = q / model.dynamic_stiffness(kx[:, None], ky[None, :], Om[:, None])
+        a = G @ ey                                                      # sum over ky
+        out[i] = (a @ Ex) * dkx * dky / _TWO_PI ** 2
+    return out
+
+
+def follow_up_frf(model, x, f, speed: float, *, y: float = 0.0, quantity: str = "deflection",
+                  n_kappa: int | None = None, kappa_max: float | None = None,
+                  check: bool = True) -> np.ndarray:
+    """Follow-up-frame FRF ``H(xi, f)`` of a pavement to a unit load moving at ``speed``.
+
+    Parameters
+    ----------
+    model : BeamOnFoundation or PlateOnFoundation
+    x : array_like
+        Positions ``xi`` [m] in the moving frame, relative to the load (ahead of it > 0).
+    f : array_like
+        Frequencies [Hz] of the load's fluctuation (0 = the moving constant load).
+    speed : float
+        [m/s], >= 0 (0 gives the fixed-load receptance).
+    y : float
+        Lateral offset [m] of the observation line (plate only).
+    quantity : str
+        ``"deflection"`` [m/N]; beam: ``"moment"`` [N m/N], ``"strain"`` [1/N] (needs the
+        model's ``fibre``); plate: ``"moment_x"``, ``"moment_y"``, ``"strain_x"``,
+        ``"strain_y"`` (bottom fibre, needs ``h``).
+    n_kappa, kappa_max : optional
+        Override the wavenumber grid (points per axis, half-width [rad/m]).
+    check : bool
+        Repeat on a grid with half the wavenumber step and warn when the results differ by
+        more than 0.1 % of their maximum.
+
+    Returns
+    -------
+    ndarray, shape (nf, nx), complex
+
+    Examples
+    --------
+    The static limit is Hetényi's solution:
+
+    >>> import numpy as np
+    >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7)
+    >>> H = follow_up_frf(beam, [0.0, 1.0], [0.0], 0.0)
+    >>> np.allclose(H[0].real, beam.static_deflection([0.0, 1.0]), rtol=1e-5)
+    True
+    """
+    if not isinstance(model, BeamOnFoundation | PlateOnFoundation):
+        raise TypeError(f"model: must be a BeamOnFoundation or PlateOnFoundation, got {model!r}")
+    x = check_finite_array("x", np.atleast_1d(x), ndim=1)
+    f = as_frequency_grid(f)
+    v = float(speed)
+    if not np.isfinite(v) or v < 0:
+        raise ValueError(f"speed: must be >= 0, got {speed!r}")
+    _near_critical(model, v)
+    omega = _TWO_PI * f
+    extent = float(np.abs(x).max())
+
+    def run(refine: int):
+        if model.dims == 1:
+            kap = wavenumber_grid(model, n_kappa, kappa_max, extent)
+            if refine > 1:
+                kap = _refined(kap, refine)
+            return _beam_frf(model, x, omega, v, quantity, kap)
+        kx = wavenumber_grid(model, n_kappa, kappa_max, extent)
+        ky = wavenumber_grid(model, n_kappa, kappa_max, abs(y))
+        if refine > 1:
+            kx, ky = _refined(kx, refine), _refined(ky, refine)
+        return _plate_frf(model, x, float(y), omega, v, quantity, kx, ky)
+
+    H = run(1)
+    if check:
+        H2 = run(2)
+        err = np.abs(H2 - H).max()
+        scale = np.abs(H2).max()
+        if err > 1e-3 * scale:
+            warnings.warn(
+                f"follow_up_frf: the wavenumber grid does not resolve the response (halving "
+                f"the step changes it by {err / scale:.2%} of its maximum); increase n_kappa "
+                "or add damping", GridResolutionWarning, stacklevel=2)
+        H = H2
+    return H
+
+
+def _refined(kap: np.ndarray, factor: int) -> np.ndarray:
+    n = kap.size * factor
+    kmax = (kap[-1] - kap[0] + (kap[1] - kap[0])) / 2
+    return (np.arange(n) - n / 2 + 0.5) * (2 * kmax / n)
+
+
+def _near_critical(model, v: float) -> None:
+    vcr = model.critical_speed
+    damping = (model.c if model.dims == 1 else model.C)
+    m = model.m if model.dims == 1 else model.rho_h
+    k = model.k if model.dims == 1 else model.K
+    zeta = damping / (2.0 * np.sqrt(k * m))
+    if abs(v - vcr) < 0.05 * vcr and zeta < 0.1:
+        warnings.warn(
+            f"speed: {v:.4g} m/s is within 5 % of the critical speed {vcr:.4g} m/s with little "
+            f"damping (foundation damping ratio {zeta:.3g}); the steady state hardly exists "
+            "there and the response is very sensitive to damping", PhysicsWarning, stacklevel=3)
+
+
+@dataclass
+class MovingResponse:
+    """Pavement response in the follow-up frame under a vehicle's wheels.
+
+    ``x`` [m] (and ``y``) are the observation points relative to the vehicle's reference;
+    ``mean`` (nx,) from the static loads (eq. 112), ``std`` (nx,) of the dynamic part
+    (eq. 122), ``psd`` (nf, nx) one-sided per Hz (eq. 120) on ``f`` [Hz]; ``unit`` of the
+    quantity (per newton times N, i.e. m for deflection).
+    """
+
+    x: np.ndarray
+    y: float
+    f: np.ndarray
+    mean: np.ndarray
+    std: np.ndarray
+    psd: np.ndarray
+    quantity: str
+    unit: str
+    zero_crossing_rate: np.ndarray
+
+    def expected_maximum(self, duration: float) -> np.ndarray:
+        """Expected largest value over ``duration`` [s] (Davenport's peak factor
+        ``sqrt(2 ln(nu T)) + 0.5772/sqrt(2 ln(nu T))`` with the zero-crossing rate nu)."""
+        nT = np.maximum(self.zero_crossing_rate * duration, np.e)
+        a = np.sqrt(2.0 * np.log(nT))
+        return self.mean + self.std * (a + 0.5772 / a)
+
+    def spectrum(self) -> Spectrum:
+        """The PSDs as a :class:`Spectrum` (auto-spectra only) labelled by position."""
+        labels = [f"x={xx:.4g}" for xx in self.x]
+        data = np.zeros((self.f.size, self.x.size, self.x.size))
+        idx = np.arange(self.x.size)
+        data[:, idx, idx] = self.psd
+        return Spectrum(self.f, data, labels, units=self.unit, check=False)
+
+
+def moving_response(model, source, x, *, speed: float | None = None, y: float = 0.0,
+                    quantity: str = "deflection", static_loads=None, offsets=None,
+                    f=None, n_kappa: int | None = None, check: bool = True) -> MovingResponse:
+    """Mean, standard deviation and PSD of a pavement quantity under moving random wheel loads.
+
+    Parameters
+    ----------
+    model : BeamOnFoundation or PlateOnFoundation
+    source : Analysis or Spectrum
+        A vehicle :class:`~randvib.analysis.Analysis` (its tire-force spectra, static loads,
+        wheel positions and speed are used), or a contact-force :class:`Spectrum` [N²/Hz] of
+        the wheels, in which case ``static_loads`` [N], ``offsets`` ((N,) x or (N, 2) x, y [m])
+        and ``speed`` are required.
+    x : array_like
+        Observation points [m] in the follow-up frame (vehicle reference at 0, forward +).
+    y : float
+        Lateral position of the observation line [m] (plate).
+    quantity : str
+        See :func:`follow_up_frf`.
+    f : array_like, optional
+        Frequencies [Hz] (default: the source's).
+
+    Returns
+    -------
+    MovingResponse
+    """
+    from ..analysis import Analysis
+
+    x = check_finite_array("x", np.atleast_1d(x), ndim=1)
+    if isinstance(source, Analysis):
+        labels = [f"tire.{w}.force" for w in source.vehicle.wheel_names]
+        spec = source.spectrum.select(labels)
+        P0 = np.array([source.vehicle.static_loads[w] for w in source.vehicle.wheel_names])
+        pos = np.array([(w.x, w.y) for w in source.vehicle.wheels])
+        v = source.speed if speed is None else check_speed(speed)
+    elif isinstance(source, Spectrum):
+        if static_loads is None or offsets is None or speed is None:
+            raise ValueError("static_loads, offsets, speed: required with a force Spectrum")
+        spec = source
+        P0 = check_finite_array("static_loads", np.atleast_1d(static_loads), ndim=1)
+        pos = np.asarray(offsets, dtype=float)
+        pos = np.column_stack([pos, np.zeros(pos.size)]) if pos.ndim == 1 else pos
+        v = check_speed(speed)
+        if P0.size != len(spec) or pos.shape != (len(spec), 2):
+            raise ValueError(f"static_loads, offsets: need one entry per force in the spectrum "
+                             f"({len(spec)}), got {P0.size} and {pos.shape}")
+    else:
+        raise TypeError(f"source: must be an Analysis or a force Spectrum, got {source!r}")
+    f = spec.f if f is None else as_frequency_grid(f)
+    if f is not spec.f:
+        raise ValueError("f: must be the source's frequency grid (resample the source)")
+    N = len(spec)
+    # H_j(xi) = H(xi - x_j, y - y_j)
+    Hs, H0 = [], []
+    for j in range(N):
+        xj, yj = pos[j]
+        kw = dict(quantity=quantity, n_kappa=n_kappa, check=check)
+        if model.dims == 2:
+            kw["y"] = y - yj
+        Hs.append(follow_up_frf(model, x - xj, f, v, **kw))
+        H0.append(follow_up_frf(model, x - xj, [0.0], v, **kw)[0])
+    Hs = np.stack(Hs, axis=2)                                          # (nf, nx, N)
+    mean = np.real(np.stack(H0, axis=1) @ P0)                         # (nx,)
+    S = spec.data                                                     # (nf, N, N)
+    psd = np.real(np.einsum("fxj,fjk,fxk->fx", Hs, S, np.conj(Hs)))
+    psd = np.maximum(psd, 0.0)
+    var = np.trapezoid(psd, f, axis=0)
+    lam2 = np.trapezoid((_TWO_PI * f[:, None]) ** 2 * psd, f, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        nu0 = np.where(var > 0, np.sqrt(lam2 / var) / _TWO_PI, 0.0)
+    unit = model.units(quantity).split("/")[0]
+    return MovingResponse(x, float(y), f, mean, np.sqrt(var), psd, quantity, unit, nu0)
+
