@@ -10,6 +10,7 @@ from . import pavement, periodic, ride, road, timedomain, vehicle, vehicles, war
 from .analysis import Analysis, analyze, default_frequency_grid
 from .ride import RideIndices, ride_indices
 from .spectra import Spectrum
+from .sweep import SweepResult, sweep
 
 try:
     __version__ = version("randvib")
@@ -20,6 +21,7 @@ __all__ = [
     "Analysis",
     "RideIndices",
     "Spectrum",
+    "SweepResult",
     "__version__",
     "analyze",
     "default_frequency_grid",
@@ -28,6 +30,7 @@ __all__ = [
     "ride",
     "ride_indices",
     "road",
+    "sweep",
     "timedomain",
     "vehicle",
     "vehicles",

@@ -106,7 +106,8 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     speed : float
         Speed [m/s] (> 0). 20 m/s = 72 km/h by default.
     f : array_like, optional
-        Frequency grid [Hz]; default :func:`default_frequency_grid`.
+        Frequency grid [Hz]; default :func:`default_frequency_grid`, extended to cover the
+        road's band limit ``n_max v`` when it has one (up to 1 kHz).
     coherence : Coherence, optional
         Coherence between left and right tracks (default :class:`FullyCorrelated`).
     outputs : sequence of str, optional
@@ -130,7 +131,14 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     if not isinstance(road, RoadPSD):
         raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
     v = check_speed(speed)
-    f = default_frequency_grid(vehicle) if f is None else as_frequency_grid(f)
+    if f is None:
+        # cover the road's band at this speed too (up to 1 kHz)
+        top = max(80.0, 4.0 * float(vehicle.modes().frequency_hz.max()))
+        if road.n_max is not None:
+            top = max(top, min(1.05 * road.n_max * v, 1000.0))
+        f = default_frequency_grid(vehicle, f_max=top)
+    else:
+        f = as_frequency_grid(f)
     coherence = FullyCorrelated() if coherence is None else coherence
     if check_grid:
         check_grid_resolution(vehicle, f, stacklevel=3)

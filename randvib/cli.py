@@ -1,80 +1,104 @@
-"""Command line: ``randvib report``, ``randvib models``, ``randvib --version``."""
+"""Command line: ``randvib report``, ``randvib sweep``, ``randvib models``, ``--version``.
+
+Exit codes: 0 success, 2 invalid input (bad spec, bad option); the error is one line on
+stderr and no output is written.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
-import warnings
-from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from . import __version__
-from .analysis import analyze
-from .ride import RideIndices
-from .road import ISO8608, Isotropic
+from .specs import DEFAULT_SPEC, SpecError, load_spec, parse_spec
 from .vehicle.library import MODELS
 
-__all__ = ["TextReport", "default_report", "main"]
-
-#: The built-in default example: the 7-DOF full vehicle on ISO 8608 classes B, C and D (class
-#: means over ISO's fitting band 0.011–2.83 cycles/m, isotropic road) at 36–108 km/h.
-DEFAULT_CLASSES = ("B", "C", "D")
-DEFAULT_SPEEDS_KMH = (36.0, 54.0, 72.0, 90.0, 108.0)
+__all__ = ["main"]
 
 
-@dataclass
-class TextReport:
-    """A ride-comfort report: its text and the ride indices behind every row."""
-
-    text: str
-    results: list[RideIndices]
+def _spec(path):
+    return parse_spec(DEFAULT_SPEC, source="<default>") if path is None else load_spec(path)
 
 
-def default_report(model: str = "full_car", classes=DEFAULT_CLASSES,
-                   speeds_kmh=DEFAULT_SPEEDS_KMH) -> TextReport:
-    """Text ride-comfort report of a library model on ISO road classes at several speeds."""
-    vehicle = MODELS[model]()
-    modes = vehicle.modes()
-    lines = [f"randvib {__version__} — ride-comfort report", "",
-             f"Vehicle: {vehicle.name} ({vehicle.description})",
-             "Road: ISO 8608 class means, band 0.011–2.83 cycles/m, isotropic 2-D surface",
-             "", "Modes:"]
-    for row in modes.table():
-        lines.append(f"  {row['mode']:2d}  {row['frequency_hz']:7.3f} Hz  "
-                     f"zeta {row['damping_ratio']:.3f}  ({row['dominant']})")
-    lines += ["", "Static wheel loads [kN]: " + ", ".join(
-        f"{k} {v / 1e3:.2f}" for k, v in vehicle.static_loads.items()), ""]
-    header = (f"{'class':>5s} {'km/h':>6s} {'a_body':>8s} {'a_w':>8s}  {'comfort':<24s}"
-              f"{'stroke':>8s} {'DLC max':>8s} {'P(lift)':>9s}")
-    lines += ["a_body: RMS body vertical acceleration [m/s²]; a_w: ISO 2631-1 Wk-weighted RMS "
-              "at the seat [m/s²];", "stroke: largest suspension stroke RMS [mm]; DLC: "
-              "dynamic load coefficient sigma_P/P0; P(lift): lift-off probability", "", header,
-              "-" * len(header)]
-    results = []
-    for cls in classes:
-        road = ISO8608(cls, n_min=0.011, n_max=2.83)
-        for kmh in speeds_kmh:
-            v = kmh / 3.6
-            res = analyze(vehicle, road, v, coherence=Isotropic())
-            ri = RideIndices.from_analysis(res)
-            results.append(ri)
-            stroke = 1e3 * max(ri.stroke_rms.values())
-            worst = max(ri.dlc, key=ri.dlc.get)
-            lines.append(f"{cls:>5s} {kmh:6.0f} {ri.body_accel_rms:8.3f} "
-                         f"{ri.weighted_accel_rms:8.3f}  {ri.comfort:<24s}{stroke:8.2f} "
-                         f"{ri.dlc[worst]:8.4f} {ri.liftoff_probability[worst]:9.2e}")
-    return TextReport("\n".join(lines), results)
+def _summary(report) -> str:
+    lines = [f"{report.spec.title}", f"{'road':<10s}{'km/h':>6s}{'a_body':>9s}{'a_w':>9s}  "
+             f"{'comfort':<24s}{'max DLC':>9s}"]
+    for c in report.cases:
+        ri = c["indices"]
+        lines.append(f"{c['road']:<10s}{3.6 * c['speed']:6.0f}{ri.body_accel_rms:9.3f}"
+                     f"{ri.weighted_accel_rms:9.3f}  {ri.comfort:<24s}{max(ri.dlc.values()):9.4f}")
+    return "\n".join(lines)
 
 
 def _cmd_report(args) -> int:
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        report = default_report(args.model)
-    print(report.text)
-    seen = sorted({str(w.message) for w in caught})
-    if seen:
-        print("\nWarnings:", *(f"  {m}" for m in seen), sep="\n")
+    from .report import build_report, write_report
+
+    spec = _spec(args.spec)
+    report = build_report(spec)
+    out = write_report(spec, args.output, report=report)
+    print(_summary(report))
+    if report.warnings:
+        print(f"\n{len(report.warnings)} warning(s), listed in the report.")
+    print(f"\nReport written to {out / 'report.html'} (results.json, ride_indices.csv, "
+          "modes.csv)")
+    return 0
+
+
+def _cmd_sweep(args) -> int:
+    import os
+    import shutil
+    import tempfile
+
+    from .sweep import sweep
+
+    spec = load_spec(args.spec)
+    if spec.sweep is None:
+        raise SpecError(f"{spec.source}: sweep: missing [sweep] table")
+    sw = spec.sweep
+    label, road = spec.roads[sw["road"]]
+    executor = None
+    if args.workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        executor = ProcessPoolExecutor(args.workers)
+    try:
+        res = sweep(spec.vehicle_model, sw["parameters"], road, sw["speed"],
+                    indices=sw["indices"], base=spec.vehicle_parameters,
+                    coherence=spec.coherence, f=spec.f, executor=executor)
+    finally:
+        if executor is not None:
+            executor.shutdown()
+    out = Path(args.output).resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    try:
+        res.to_csv(tmp / "sweep.csv")
+        res.to_json(tmp / "sweep.json")
+        if len(res.parameters) <= 2:
+            import matplotlib
+
+            matplotlib.use("Agg", force=False)
+            import matplotlib.pyplot as plt
+
+            for index in res.indices:
+                fig, ax = plt.subplots()
+                res.plot(index, ax=ax)
+                fig.savefig(tmp / f"{index.replace('.', '_')}.png", dpi=90)
+                plt.close(fig)
+        if out.exists():
+            shutil.rmtree(out)
+        os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    print(f"{len(res.rows)} designs on {label} at {3.6 * sw['speed']:.0f} km/h -> {out}")
+    best = {i: min(res.rows, key=lambda r, i=i: r[i]) for i in res.indices}
+    for i, r in best.items():
+        params = ", ".join(f"{p}={r[p]:.6g}" for p in res.parameters)
+        print(f"  lowest {i}: {r[i]:.5g} at {params}")
     return 0
 
 
@@ -98,17 +122,31 @@ def main(argv: list[str] | None = None) -> int:
         description="Frequency-domain random-vibration analysis of vehicles on rough roads.")
     parser.add_argument("--version", action="version", version=f"randvib {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("report", help="ride-comfort report of the built-in default example",
-                         description="Ride-comfort report: the 7-DOF full vehicle on ISO 8608 "
-                                     "classes B, C, D at 36–108 km/h (text, to stdout).")
-    rep.add_argument("--model", default="full_car", choices=sorted(MODELS),
-                     help="library model to report on (default: full_car)")
+    rep = sub.add_parser(
+        "report", help="ride-comfort report (HTML + JSON + CSV)",
+        description="Ride-comfort report of a spec, or with no SPEC of the built-in default: "
+                    "the 7-DOF full vehicle on ISO 8608 classes B, C, D at 36–108 km/h.")
+    rep.add_argument("spec", nargs="?", help="TOML spec (default: the built-in example)")
+    rep.add_argument("-o", "--output", default="randvib-report",
+                     help="output directory (default: randvib-report)")
     rep.set_defaults(func=_cmd_report)
+    sw = sub.add_parser("sweep", help="trade study over a parameter grid",
+                        description="Evaluate the [sweep] grid of a spec; writes sweep.csv, "
+                                    "sweep.json and plots.")
+    sw.add_argument("spec", help="TOML spec with a [sweep] table")
+    sw.add_argument("-o", "--output", default="randvib-sweep", help="output directory")
+    sw.add_argument("-j", "--workers", type=int, default=1,
+                    help="worker processes (default 1: serial)")
+    sw.set_defaults(func=_cmd_sweep)
     mod = sub.add_parser("models", help="list the built-in vehicle models",
                          description="List the built-in models, their outputs and defaults.")
     mod.set_defaults(func=_cmd_models)
     args = parser.parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except (SpecError, FileExistsError) as exc:
+        print(f"randvib: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

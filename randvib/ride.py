@@ -211,7 +211,7 @@ class RideIndices:
             return v
 
         def rms(label):
-            return float(np.sqrt(var(label))) if label in sp else None
+            return float(np.sqrt(max(var(label), 0.0))) if label in sp else None
 
         seat = "seat.accel" if "seat.accel" in sp else "body.accel"
         aw = float("nan")

@@ -203,8 +203,10 @@ class Spectrum:
         return np.einsum("fi,fij,fj->f", H[:, i, :], S, np.conj(H[:, j, :]))
 
     def psd(self, label: str) -> np.ndarray:
-        """Auto-spectral density ``G_aa(f)`` [unit²/Hz], real, shape (nf,)."""
-        return np.real(self.csd(label, label))
+        """Auto-spectral density ``G_aa(f)`` [unit²/Hz], real, shape (nf,).
+
+        Round-off negatives of an (analytically) vanishing spectrum are clipped to 0."""
+        return np.maximum(np.real(self.csd(label, label)), 0.0)
 
     def coherence(self, a: str, b: str) -> np.ndarray:
         """Complex coherence ``G_ab / sqrt(G_aa G_bb)`` (0 where either PSD vanishes)."""

@@ -1,5 +1,6 @@
-"""Command line and README: the two documented commands stay true."""
+"""Command line and README: the documented commands, exit codes, and no output on error."""
 
+import json
 import re
 import subprocess
 import sys
@@ -8,9 +9,21 @@ from pathlib import Path
 import pytest
 
 import randvib as rv
-from randvib.cli import default_report, main
+from randvib.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
+
+GOOD = """
+[vehicle]
+model = "quarter_car"
+[road]
+model = "ISO8608"
+classes = ["C"]
+n_min = 0.011
+n_max = 2.83
+[analysis]
+speeds_kmh = [60]
+"""
 
 
 def test_readme_has_exactly_two_commands_and_ci_runs_the_test_one():
@@ -23,20 +36,58 @@ def test_readme_has_exactly_two_commands_and_ci_runs_the_test_one():
     assert test_cmd in (ROOT / ".ci" / "run").read_text()
 
 
-def test_report_prints_ride_indices(capsys):
-    assert main(["report"]) == 0
-    out = capsys.readouterr().out
-    assert "ISO 2631-1" in out and "DLC" in out
-    for cls in ("B", "C", "D"):
-        assert re.search(rf"^\s+{cls}\s+108\s", out, flags=re.M)
+def test_report_on_a_spec(tmp_path, capsys):
+    spec = tmp_path / "spec.toml"
+    spec.write_text(GOOD)
+    out = tmp_path / "out"
+    assert main(["report", str(spec), "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "Report written to" in text and "class C" in text
+    data = json.loads((out / "results.json").read_text())
+    api = rv.ride_indices(rv.vehicles.quarter_car(),
+                          rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 60 / 3.6)
+    assert data["cases"][0]["indices"]["dlc"]["W"] == api.dlc["W"]
+    # running again replaces the previous report
+    assert main(["report", str(spec), "-o", str(out)]) == 0
 
 
-def test_report_numbers_equal_python_api(capsys):
-    first = default_report().results[0]
-    res = rv.analyze(rv.vehicles.full_car(), rv.road.ISO8608("B", n_min=0.011, n_max=2.83),
-                     36 / 3.6, coherence=rv.road.Isotropic())
-    assert first.weighted_accel_rms == pytest.approx(rv.ride_indices(res).weighted_accel_rms,
-                                                     rel=1e-12)
+BAD = {
+    "unknown model": (GOOD.replace("quarter_car", "hovercraft"), "vehicle.model"),
+    "unknown key": (GOOD + "colour = 'red'\n", "analysis.colour: unknown key"),
+    "negative stiffness": (GOOD.replace('model = "quarter_car"',
+                                        'model = "quarter_car"\n[vehicle.parameters]\nks = -5'),
+                           "vehicle.parameters.ks: must be > 0, got -5"),
+    "missing road": ("[vehicle]\nmodel = 'quarter_car'\n", "road: missing"),
+    "non-numeric": (GOOD.replace("[60]", "['fast']"), "analysis.speeds_kmh: must be a number"),
+    "malformed TOML": (GOOD + "[analysis\n", "malformed TOML"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_specs_exit_2_with_one_line_and_no_output(case, tmp_path):
+    text, message = BAD[case]
+    spec = tmp_path / "spec.toml"
+    spec.write_text(text)
+    out = tmp_path / "out"
+    run = subprocess.run([sys.executable, "-m", "randvib.cli", "report", str(spec), "-o",
+                          str(out)], capture_output=True, text=True)
+    assert run.returncode == 2
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0] and "spec.toml" in lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["spec.toml"]
+
+
+def test_sweep_command(tmp_path, capsys):
+    spec = tmp_path / "s.toml"
+    spec.write_text(GOOD + "\n[sweep]\nindices = ['dlc.W']\n[sweep.parameters]\n"
+                           "cs = [5e3, 15e3]\n")
+    assert main(["sweep", str(spec), "-o", str(tmp_path / "sw")]) == 0
+    assert "2 designs" in capsys.readouterr().out
+    assert (tmp_path / "sw" / "sweep.csv").read_text().startswith("cs,dlc.W")
+    assert (tmp_path / "sw" / "dlc_W.png").exists()
+    spec.write_text(GOOD)
+    assert main(["sweep", str(spec), "-o", str(tmp_path / "sw2")]) == 2
+    assert not (tmp_path / "sw2").exists()
 
 
 def test_models_lists_every_model(capsys):
@@ -50,7 +101,7 @@ def test_version_and_help():
     run = subprocess.run([sys.executable, "-m", "randvib.cli", "--version"],
                          capture_output=True, text=True, check=True)
     assert run.stdout.strip() == f"randvib {rv.__version__}"
-    for cmd in ([], ["report"], ["models"]):
+    for cmd in ([], ["report"], ["sweep"], ["models"]):
         r = subprocess.run([sys.executable, "-m", "randvib.cli", *cmd, "--help"],
                            capture_output=True, text=True)
         assert r.returncode == 0 and "usage" in r.stdout

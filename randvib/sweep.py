@@ -1,0 +1,238 @@
+"""Trade studies: ride indices over a grid of vehicle parameters, on any Executor.
+
+``rv.sweep("full_car", {"csf": [...], "csr": [...]}, road, speed)`` evaluates every
+combination and returns a :class:`SweepResult` table (parameters + requested indices). Pass
+any :class:`concurrent.futures.Executor` — a ``ProcessPoolExecutor`` on one machine, or
+``dask.distributed.Client(...).get_executor()`` on a cluster — to run designs in parallel;
+the table is identical to the serial one. A tqdm progress bar appears on runs that last more
+than about 1.5 s (when tqdm is installed).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+import json
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .analysis import analyze
+from .ride import RideIndices
+from .road.coherence import Coherence
+from .road.psd import RoadPSD
+from .vehicle.library import MODELS
+
+__all__ = ["SweepResult", "index_value", "sweep"]
+
+
+def index_value(ri: RideIndices, name: str) -> float:
+    """A scalar index of ``ri`` by name: ``"weighted_accel_rms"``, ``"stroke_rms.FL"``,
+    ``"dlc.RL"``, ``"max.dlc"`` (largest over wheels), ..."""
+    if name.startswith("max."):
+        d = getattr(ri, name[4:], None)
+        if not isinstance(d, dict):
+            raise KeyError(f"indices: {name!r}: {name[4:]!r} is not a per-wheel index")
+        return float(max(d.values()))
+    field, _, key = name.partition(".")
+    if not hasattr(ri, field):
+        raise KeyError(f"indices: unknown index {name!r}; see RideIndices fields")
+    val = getattr(ri, field)
+    if isinstance(val, dict):
+        if key not in val:
+            raise KeyError(f"indices: {name!r}: no entry {key!r}; have {list(val)}")
+        val = val[key]
+    if val is None or not isinstance(val, int | float | np.floating):
+        raise KeyError(f"indices: {name!r} is not a scalar index of this vehicle")
+    return float(val)
+
+
+def _evaluate(task) -> list[dict]:
+    """Worker: evaluate a chunk of designs (module level so that it pickles)."""
+    factory, base, designs, road, speed, coherence, f, indices = task
+    make = MODELS[factory] if isinstance(factory, str) else factory
+    rows = []
+    for params in designs:
+        vehicle = make(**{**base, **params})
+        res = analyze(vehicle, road, speed, f, coherence=coherence, check_grid=False)
+        ri = RideIndices.from_analysis(res)
+        rows.append({**params, **{name: index_value(ri, name) for name in indices}})
+    return rows
+
+
+@dataclass
+class SweepResult:
+    """Rows of parameters and indices; ``shape`` is the grid shape (one axis per parameter)."""
+
+    parameters: list[str]
+    indices: list[str]
+    rows: list[dict]
+    values: dict[str, list[float]]
+    meta: dict
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(len(self.values[p]) for p in self.parameters)
+
+    def array(self, index: str) -> np.ndarray:
+        """Index values on the parameter grid, shape :attr:`shape`."""
+        if index not in self.indices:
+            raise KeyError(f"index: {index!r} was not computed; have {self.indices}")
+        return np.array([r[index] for r in self.rows]).reshape(self.shape)
+
+    def to_csv(self, path=None) -> str:
+        """CSV text (and write it to ``path`` if given)."""
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=self.parameters + self.indices, lineterminator="\n")
+        w.writeheader()
+        for r in self.rows:
+            w.writerow({k: repr(float(v)) for k, v in r.items()})
+        text = buf.getvalue()
+        if path is not None:
+            with open(path, "w") as fh:
+                fh.write(text)
+        return text
+
+    def to_json(self, path=None) -> str:
+        """JSON text {parameters, indices, rows, meta} (written to ``path`` if given)."""
+        text = json.dumps({"parameters": self.parameters, "indices": self.indices,
+                           "rows": self.rows, "meta": self.meta}, indent=1)
+        if path is not None:
+            with open(path, "w") as fh:
+                fh.write(text)
+        return text
+
+    def to_pandas(self):
+        """A pandas DataFrame (requires pandas)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.rows, columns=self.parameters + self.indices)
+
+    def to_xarray(self):
+        """An xarray Dataset on the parameter grid (requires xarray)."""
+        import xarray as xr
+
+        coords = {p: self.values[p] for p in self.parameters}
+        return xr.Dataset({i: (self.parameters, self.array(i)) for i in self.indices},
+                          coords=coords)
+
+    def plot(self, index: str, ax=None):
+        """Line plot (one parameter) or filled contour (two); returns the artist."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots()
+        z = self.array(index)
+        if len(self.parameters) == 1:
+            p = self.parameters[0]
+            (art,) = ax.plot(self.values[p], z, marker="o")
+            ax.set_xlabel(p)
+        elif len(self.parameters) == 2:
+            p, q = self.parameters
+            X, Y = np.meshgrid(self.values[p], self.values[q], indexing="ij")
+            art = ax.contourf(X, Y, z, levels=12)
+            ax.figure.colorbar(art, ax=ax, label=index)
+            ax.set_xlabel(p)
+            ax.set_ylabel(q)
+        else:
+            raise ValueError("plot: line or contour plots need one or two parameters")
+        ax.set_title(index)
+        return art
+
+
+def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road: RoadPSD,
+          speed: float = 20.0, *, indices: Sequence[str] = ("weighted_accel_rms",),
+          base: dict | None = None, coherence: Coherence | None = None, f=None,
+          executor=None, chunk_size: int | None = None, progress: bool | None = None
+          ) -> SweepResult:
+    """Ride indices of every combination of ``parameters`` (a full factorial grid).
+
+    Parameters
+    ----------
+    vehicle : str or callable
+        A library model name (``"full_car"``) or a factory ``f(**params) -> VehicleModel``
+        (module level, so that it pickles, when an executor is used).
+    parameters : dict
+        ``{name: [values]}`` of the factory's keyword arguments (SI units).
+    road : RoadPSD
+    speed : float
+        [m/s].
+    indices : sequence of str
+        See :func:`index_value`.
+    base : dict, optional
+        Fixed keyword arguments of the factory.
+    executor : concurrent.futures.Executor, optional
+        Where to run the chunks (default: in this process).
+    chunk_size : int, optional
+        Designs per task (default: about four tasks per worker).
+    progress : bool, optional
+        Force the tqdm bar on/off (default: shown after 1.5 s if tqdm is installed).
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> res = rv.sweep("quarter_car", {"cs": [5e3, 15e3]}, rv.road.ISO8608("C", n_max=2.83),
+    ...                20.0, indices=["body_accel_rms", "dlc.W"], progress=False)
+    >>> res.shape
+    (2,)
+    """
+    if isinstance(vehicle, str) and vehicle not in MODELS:
+        raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
+    if not parameters:
+        raise ValueError("parameters: give at least one parameter with a list of values")
+    names = list(parameters)
+    values = {k: [float(v) for v in parameters[k]] for k in names}
+    for k, vals in values.items():
+        if not vals:
+            raise ValueError(f"parameters: {k!r} has no values")
+    designs = [dict(zip(names, combo, strict=True))
+               for combo in itertools.product(*(values[k] for k in names))]
+    base = dict(base or {})
+    make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
+    # validate once, serially, so that bad input fails fast with a clear message
+    probe = RideIndices.from_analysis(analyze(make(**{**base, **designs[0]}), road, speed, f,
+                                              coherence=coherence, check_grid=False))
+    for name in indices:
+        index_value(probe, name)
+    workers = getattr(executor, "_max_workers", None) or 2
+    chunk = chunk_size or max(1, int(np.ceil(len(designs) / (4 * workers))))
+    chunks = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
+    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices)) for c in chunks]
+    bar = _bar(len(designs), progress)
+    rows: list[dict] = []
+    try:
+        if executor is None:
+            for t in tasks:
+                rows += _evaluate(t)
+                bar.update(len(t[2]))
+        else:
+            futures = [executor.submit(_evaluate, t) for t in tasks]
+            for fut, t in zip(futures, tasks, strict=True):
+                rows += fut.result()
+                bar.update(len(t[2]))
+    finally:
+        bar.close()
+    meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
+            "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
+    return SweepResult(names, list(indices), rows, values, meta)
+
+
+class _NoBar:
+    def update(self, n):
+        pass
+
+    def close(self):
+        pass
+
+
+def _bar(total: int, progress: bool | None):
+    if progress is False:
+        return _NoBar()
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return _NoBar()
+    return tqdm(total=total, unit="design", delay=0.0 if progress else 1.5,
+                desc="randvib sweep")
