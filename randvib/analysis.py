@@ -144,5 +144,5 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
         check_grid_resolution(vehicle, f, stacklevel=3)
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
     H = frf(vehicle, f, outputs=outputs)
-    spectrum = Spectrum.from_frf(f, H.H, S_in.data, H.outputs, H.units)
+    spectrum = Spectrum.from_frf(f, H.H, S_in, H.outputs, H.units)
     return Analysis(vehicle, road, coherence, v, f, H, S_in, spectrum)

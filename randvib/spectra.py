@@ -55,7 +55,8 @@ class Spectrum:
         self._index = {name: i for i, name in enumerate(labels)}
         self._units = self._normalize_units(units, len(labels))
         self._factors = None
-        if data is None:  # filled by from_frf
+        self._lowrank = None
+        if data is None:  # filled by from_frf / from_factor
             self._data = None
             return
         arr = np.asarray(data)
@@ -106,14 +107,24 @@ class Spectrum:
             Frequencies [Hz].
         frf : array_like, shape (nf, p, N)
             Frequency response from the ``N`` inputs to the ``p`` outputs.
-        input_spectrum : array_like, shape (nf, N, N)
-            One-sided input spectral matrix per Hz.
+        input_spectrum : array_like (nf, N, N) or Spectrum
+            One-sided input spectral matrix per Hz. A :class:`Spectrum` that carries a
+            low-rank factor (as :func:`randvib.road.excitation` returns) keeps the response in
+            factored form ``(H L)(H L)^H``, the cheapest for many outputs.
         labels, units
             As for :class:`Spectrum`.
         """
         spec = cls(f, None, labels, units)
         H = np.asarray(frf, dtype=complex)
-        S = np.asarray(input_spectrum, dtype=complex)
+        if isinstance(input_spectrum, Spectrum) and input_spectrum._lowrank is not None:
+            L = input_spectrum._lowrank
+            if H.ndim != 3 or L.shape[:2] != (H.shape[0], H.shape[2]):
+                raise ValueError(f"frf: shape {H.shape} does not match the input factor "
+                                 f"{L.shape}")
+            spec._lowrank = H @ L
+            return spec
+        S = np.asarray(input_spectrum.data if isinstance(input_spectrum, Spectrum)
+                       else input_spectrum, dtype=complex)
         nf = spec._f.size
         if H.ndim != 3 or H.shape[0] != nf or H.shape[1] != len(spec._labels):
             raise ValueError(f"frf: expected shape ({nf}, {len(spec._labels)}, N), got {H.shape}")
@@ -122,6 +133,17 @@ class Spectrum:
                 f"input_spectrum: expected shape ({nf}, {H.shape[2]}, {H.shape[2]}), got {S.shape}"
             )
         spec._factors = (H, S)
+        return spec
+
+    @classmethod
+    def from_factor(cls, f, factor, labels, units=None) -> Spectrum:
+        """A spectral matrix given by a factor ``G = L L^H``, ``L`` of shape (nf, p, r)."""
+        spec = cls(f, None, labels, units)
+        L = check_finite_array("factor", factor, ndim=3, dtype=complex)
+        if L.shape[:2] != (spec._f.size, len(spec._labels)):
+            raise ValueError(f"factor: expected shape ({spec._f.size}, {len(spec._labels)}, r), "
+                             f"got {L.shape}")
+        spec._lowrank = L
         return spec
 
     @classmethod
@@ -166,8 +188,12 @@ class Spectrum:
     def data(self) -> np.ndarray:
         """Full spectral matrix, shape (nf, p, p) [unit²/Hz] (computed on first access)."""
         if self._data is None:
-            H, S = self._factors
-            self._data = np.einsum("fpi,fij,fqj->fpq", H, S, np.conj(H), optimize=True)
+            if self._lowrank is not None:
+                L = self._lowrank
+                self._data = L @ np.conj(np.swapaxes(L, 1, 2))
+            else:
+                H, S = self._factors
+                self._data = np.einsum("fpi,fij,fqj->fpq", H, S, np.conj(H), optimize=True)
         return self._data
 
     def __len__(self) -> int:
@@ -199,6 +225,9 @@ class Spectrum:
         i, j = self._i(a), self._i(b)
         if self._data is not None:
             return self._data[:, i, j]
+        if self._lowrank is not None:
+            L = self._lowrank
+            return np.einsum("fr,fr->f", L[:, i, :], np.conj(L[:, j, :]))
         H, S = self._factors
         return np.einsum("fi,fij,fj->f", H[:, i, :], S, np.conj(H[:, j, :]))
 
@@ -206,6 +235,9 @@ class Spectrum:
         """Auto-spectral density ``G_aa(f)`` [unit²/Hz], real, shape (nf,).
 
         Round-off negatives of an (analytically) vanishing spectrum are clipped to 0."""
+        if self._data is None and self._lowrank is not None:
+            Li = self._lowrank[:, self._i(label), :]
+            return (Li.real ** 2 + Li.imag ** 2).sum(axis=1)
         return np.maximum(np.real(self.csd(label, label)), 0.0)
 
     def coherence(self, a: str, b: str) -> np.ndarray:
@@ -222,6 +254,8 @@ class Spectrum:
         labels = list(labels)
         idx = [self._i(s) for s in labels]
         units = [self._units[i] for i in idx]
+        if self._data is None and self._lowrank is not None:
+            return Spectrum.from_factor(self._f, self._lowrank[:, idx, :], labels, units)
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f, H[:, idx, :], S, labels, units)
@@ -232,6 +266,9 @@ class Spectrum:
         keep = (self._f >= f_min) & (self._f <= f_max)
         if keep.sum() < 2:
             raise ValueError(f"band: fewer than two frequencies in [{f_min}, {f_max}] Hz")
+        if self._data is None and self._lowrank is not None:
+            return Spectrum.from_factor(self._f[keep], self._lowrank[keep], self._labels,
+                                        self._units)
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f[keep], H[keep], S[keep], self._labels, self._units)

@@ -50,9 +50,23 @@ def index_value(ri: RideIndices, name: str) -> float:
 
 
 def _evaluate(task) -> list[dict]:
-    """Worker: evaluate a chunk of designs (module level so that it pickles)."""
-    factory, base, designs, road, speed, coherence, f, indices = task
+    """Worker: evaluate a chunk of designs (module level so that it pickles).
+
+    Uses the batched fast path (:mod:`randvib.batched`) when it applies, else the reference
+    per-design path (``method="reference"`` forces the latter).
+    """
+    factory, base, designs, road, speed, coherence, f, indices, method, s_in = task
     make = MODELS[factory] if isinstance(factory, str) else factory
+    if method != "reference":
+        from .batched import batched_ride_indices
+
+        fast = batched_ride_indices(make, base, designs, road, speed, coherence, f, indices,
+                                    excitation_spectrum=s_in)
+        if fast is not None:
+            return [{**params, **{name: index_value(ri, name) for name in indices}}
+                    for params, ri in zip(designs, fast, strict=True)]
+        if method == "batched":
+            raise ValueError("method: the batched path does not apply to this sweep")
     rows = []
     for params in designs:
         vehicle = make(**{**base, **params})
@@ -71,6 +85,7 @@ class SweepResult:
     rows: list[dict]
     values: dict[str, list[float]]
     meta: dict
+    f: np.ndarray | None = None
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -145,8 +160,8 @@ class SweepResult:
 def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road: RoadPSD,
           speed: float = 20.0, *, indices: Sequence[str] = ("weighted_accel_rms",),
           base: dict | None = None, coherence: Coherence | None = None, f=None,
-          executor=None, chunk_size: int | None = None, progress: bool | None = None
-          ) -> SweepResult:
+          executor=None, chunk_size: int | None = None, progress: bool | None = None,
+          method: str = "auto") -> SweepResult:
     """Ride indices of every combination of ``parameters`` (a full factorial grid).
 
     Parameters
@@ -169,6 +184,11 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
         Designs per task (default: about four tasks per worker).
     progress : bool, optional
         Force the tqdm bar on/off (default: shown after 1.5 s if tqdm is installed).
+    method : {"auto", "batched", "reference"}
+        ``"auto"`` evaluates chunks of designs together (:mod:`randvib.batched`) when the
+        swept parameters enter the matrices affinely, else design by design
+        (``"reference"``). All designs share one frequency grid: ``f``, or the default grid
+        of the first design.
 
     Examples
     --------
@@ -192,14 +212,21 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     base = dict(base or {})
     make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
     # validate once, serially, so that bad input fails fast with a clear message
-    probe = RideIndices.from_analysis(analyze(make(**{**base, **designs[0]}), road, speed, f,
-                                              coherence=coherence, check_grid=False))
+    if method not in ("auto", "batched", "reference"):
+        raise ValueError(f"method: must be 'auto', 'batched' or 'reference', got {method!r}")
+    probe_res = analyze(make(**{**base, **designs[0]}), road, speed, f, coherence=coherence,
+                        check_grid=False)
+    probe = RideIndices.from_analysis(probe_res)
     for name in indices:
         index_value(probe, name)
+    f = probe_res.f  # one grid for every design (the first design's default if not given)
     workers = getattr(executor, "_max_workers", None) or 2
-    chunk = chunk_size or max(1, int(np.ceil(len(designs) / (4 * workers))))
+    chunk = chunk_size or (max(1, int(np.ceil(len(designs) / (4 * workers)))) if executor
+                           else 480)
     chunks = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
-    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices)) for c in chunks]
+    s_in = probe_res.excitation
+    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in)
+             for c in chunks]
     bar = _bar(len(designs), progress)
     rows: list[dict] = []
     try:
@@ -216,7 +243,7 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
         bar.close()
     meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
             "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
-    return SweepResult(names, list(indices), rows, values, meta)
+    return SweepResult(names, list(indices), rows, values, meta, f)
 
 
 class _NoBar:

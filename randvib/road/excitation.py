@@ -127,6 +127,11 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
             )
     x = np.array([w.x for w in pos])
     phase = np.exp(1j * _TWO_PI * f[:, None] * x[None, :] / v)          # (nf, N)
-    gw = gam[:, track_of][:, :, track_of]                                 # (nf, N, N)
-    data = G[:, None, None] * gw * phase[:, :, None] * np.conj(phase[:, None, :])
-    return Spectrum(f, data, [w.name for w in pos], units="m", check=False)
+    # factor G_in = L L^H with L = sqrt(G) diag(phase) E F, Gamma = F F^H per frequency
+    if len(track_y) == 1:
+        F = np.ones((f.size, 1, 1), complex)
+    else:
+        lam, U = np.linalg.eigh(gam)
+        F = U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]
+    L = np.sqrt(G)[:, None, None] * phase[:, :, None] * F[:, track_of, :]
+    return Spectrum.from_factor(f, L, [w.name for w in pos], units="m")

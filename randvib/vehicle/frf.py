@@ -50,9 +50,55 @@ class FRF:
         return np.abs(self(output, wheel))
 
 
-def coordinate_frf(vehicle, f) -> np.ndarray:
-    """``H_q`` (nf, n, N): coordinate response per metre of road height at each wheel."""
+def modal_factors(vehicle):
+    """Pole–residue factors of the coordinate FRF, or None if the modes are ill-conditioned.
+
+    With ``A = [[0, I], [-M^-1 K, -M^-1 C]] = V diag(lam) V^-1``,
+    ``H_q(w) = V_top diag(1/(i w - lam)) (P + i w R)`` where ``P = W Kf``, ``R = W Cf`` and
+    ``W = (V^-1)[:, n:] M^-1``.
+    """
+    cache = getattr(vehicle, "_modal_cache", None)
+    if cache is not None:
+        return cache
+    n = vehicle.n_dof
+    lam, V = np.linalg.eig(vehicle.state_matrix())
+    if np.linalg.cond(V) > 1e8:
+        result = None
+    else:
+        W = np.linalg.inv(V)[:, n:] @ np.linalg.inv(vehicle.M)
+        result = (lam, V[:n], W @ vehicle.Kf, W @ vehicle.Cf)
+    vehicle._modal_cache = result
+    return result
+
+
+def coordinate_frf(vehicle, f, *, method: str = "auto") -> np.ndarray:
+    """``H_q`` (nf, n, N): coordinate response per metre of road height at each wheel.
+
+    ``method="solve"`` solves ``[K - w² M + i w C] H = Kf + i w Cf`` for all frequencies at
+    once (stacked LAPACK); ``"modal"`` evaluates the pole–residue form of
+    :func:`modal_factors` (a few matrix products, much faster for many frequencies);
+    ``"auto"`` uses the modal form unless the eigenvectors are ill-conditioned.
+    """
     f = as_frequency_grid(f)
+    if method not in ("auto", "modal", "solve"):
+        raise ValueError(f"method: must be 'auto', 'modal' or 'solve', got {method!r}")
+    if method != "solve":
+        fac = modal_factors(vehicle)
+        if fac is not None:
+            return _modal_eval(fac, f)
+        if method == "modal":
+            raise ValueError("method: the modal form is ill-conditioned for this model")
+    return _solve(vehicle, f)
+
+
+def _modal_eval(fac, f) -> np.ndarray:
+    lam, Vt, P, R = fac
+    iw = 1j * _TWO_PI * f
+    Z = (P[None] + iw[:, None, None] * R[None]) / (iw[:, None] - lam[None, :])[:, :, None]
+    return np.einsum("nr,frj->fnj", Vt, Z, optimize=True)
+
+
+def _solve(vehicle, f) -> np.ndarray:
     w = _TWO_PI * f
     A = (vehicle.K[None] - (w ** 2)[:, None, None] * vehicle.M[None]
          + 1j * w[:, None, None] * vehicle.C[None])
@@ -66,16 +112,27 @@ def coordinate_frf(vehicle, f) -> np.ndarray:
         ) from None
 
 
-def frf(vehicle, f, outputs: Sequence[str] | None = None) -> FRF:
-    """FRF of named outputs (default all) of ``vehicle`` on the grid ``f`` [Hz]."""
+def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto") -> FRF:
+    """FRF of named outputs (default all) of ``vehicle`` on the grid ``f`` [Hz].
+
+    ``method`` as for :func:`coordinate_frf`; the output maps are applied as three matrix
+    products over all frequencies at once.
+    """
     f = as_frequency_grid(f)
     w = _TWO_PI * f
-    Hq = coordinate_frf(vehicle, f)
+    Hq = coordinate_frf(vehicle, f, method=method)
     o = vehicle.outputs
     idx = o.index(outputs)
     Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
-    D = Dq[None] + 1j * w[:, None, None] * Dv[None] - (w ** 2)[:, None, None] * Da[None]
-    H = D @ Hq + (Ex[None] + 1j * w[:, None, None] * Ev[None])
+    nf, n, N = Hq.shape
+    Hflat = np.ascontiguousarray(np.moveaxis(Hq, 1, 0)).reshape(n, nf * N)
+    p = len(idx)
+    Yq = (Dq @ Hflat).reshape(p, nf, N)
+    Yv = (Dv @ Hflat).reshape(p, nf, N)
+    Ya = (Da @ Hflat).reshape(p, nf, N)
+    iw = (1j * w)[None, :, None]
+    H = Yq + iw * Yv + iw ** 2 * Ya + Ex[:, None, :] + iw * Ev[:, None, :]
+    H = np.ascontiguousarray(np.moveaxis(H, 0, 1))
     return FRF(f, H, tuple(o.labels[i] for i in idx), vehicle.wheel_names,
                tuple(o.units[i] for i in idx))
 

@@ -198,7 +198,7 @@ class VehicleModel:
         return [(w.name, w.x, w.y) for w in self.wheels]
 
     # ------------------------------------------------------------------ frequency response
-    def frf(self, f, outputs: Sequence[str] | None = None):
+    def frf(self, f, outputs: Sequence[str] | None = None, *, method: str = "auto"):
         """Frequency response from road heights to outputs, batched over frequency.
 
         Parameters
@@ -215,13 +215,16 @@ class VehicleModel:
         """
         from .frf import frf  # local import keeps model.py free of the solver
 
-        return frf(self, f, outputs=outputs)
+        return frf(self, f, outputs=outputs, method=method)
 
-    def coordinate_frf(self, f) -> np.ndarray:
-        """``H_q = [K - w² M + i w C]^-1 [Kf + i w Cf]`` (seed 003 eq. 69), shape (nf, n, N)."""
+    def coordinate_frf(self, f, *, method: str = "auto") -> np.ndarray:
+        """``H_q = [K - w² M + i w C]^-1 [Kf + i w Cf]`` (seed 003 eq. 69), shape (nf, n, N).
+
+        ``method``: ``"solve"`` (stacked LAPACK solves), ``"modal"`` (pole–residue form) or
+        ``"auto"`` (modal unless ill-conditioned); they agree to round-off."""
         from .frf import coordinate_frf
 
-        return coordinate_frf(self, f)
+        return coordinate_frf(self, f, method=method)
 
     # ------------------------------------------------------------------ modes
     def state_matrix(self) -> np.ndarray:
