@@ -8,8 +8,6 @@ contact-force cross-spectra of seed 003 eq. 89–92 (mean contact force = static
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
-
 import numpy as np
 
 from ._validate import as_frequency_grid, check_speed
@@ -17,7 +15,7 @@ from .road.coherence import Coherence, FullyCorrelated
 from .road.excitation import excitation
 from .road.psd import RoadPSD
 from .spectra import Spectrum
-from .vehicle.frf import FRF, check_grid_resolution, frf
+from .vehicle.frf import FRF, check_grid_resolution, frf, modal_response_factor
 from .vehicle.model import VehicleModel
 
 __all__ = ["Analysis", "analyze", "default_frequency_grid"]
@@ -42,7 +40,6 @@ def default_frequency_grid(vehicle: VehicleModel, *, f_min: float = 0.05,
     return np.geomspace(f_min, f_max, max(num, min_points))
 
 
-@dataclass
 class Analysis:
     """Result of :func:`analyze`: the vehicle's response spectra on one road at one speed.
 
@@ -60,14 +57,28 @@ class Analysis:
         One-sided response spectra of all named outputs (computed lazily per entry).
     """
 
-    vehicle: VehicleModel
-    road: RoadPSD
-    coherence: Coherence
-    speed: float
-    f: np.ndarray
-    frf: FRF
-    excitation: Spectrum
-    spectrum: Spectrum
+    def __init__(self, vehicle, road, coherence, speed, f, frf, excitation, spectrum,
+                 outputs=None):
+        self.vehicle = vehicle
+        self.road = road
+        self.coherence = coherence
+        self.speed = speed
+        self.f = f
+        self._frf = frf
+        self._outputs = outputs
+        self.excitation = excitation
+        self.spectrum = spectrum
+
+    def __repr__(self) -> str:
+        return (f"Analysis({self.vehicle.name!r} on {self.road!r} at {self.speed} m/s, "
+                f"{self.f.size} frequencies, {len(self.spectrum)} outputs)")
+
+    @property
+    def frf(self) -> FRF:
+        """``H`` (nf, p, N) from road heights to the outputs (computed on first access)."""
+        if self._frf is None:
+            self._frf = frf(self.vehicle, self.f, outputs=self._outputs)
+        return self._frf
 
     def psd(self, output: str) -> np.ndarray:
         """One-sided PSD of ``output`` [unit²/Hz]."""
@@ -143,6 +154,13 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     if check_grid:
         check_grid_resolution(vehicle, f, stacklevel=3)
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
+    Y = modal_response_factor(vehicle, f, S_in._lowrank, outputs)
+    if Y is not None:
+        idx = vehicle.outputs.index(outputs)
+        labels = [vehicle.outputs.labels[i] for i in idx]
+        units = [vehicle.outputs.units[i] for i in idx]
+        spectrum = Spectrum.from_factor(f, Y, labels, units)
+        return Analysis(vehicle, road, coherence, v, f, None, S_in, spectrum, outputs)
     H = frf(vehicle, f, outputs=outputs)
     spectrum = Spectrum.from_frf(f, H.H, S_in, H.outputs, H.units)
-    return Analysis(vehicle, road, coherence, v, f, H, S_in, spectrum)
+    return Analysis(vehicle, road, coherence, v, f, H, S_in, spectrum, outputs)

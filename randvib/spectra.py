@@ -236,8 +236,11 @@ class Spectrum:
 
         Round-off negatives of an (analytically) vanishing spectrum are clipped to 0."""
         if self._data is None and self._lowrank is not None:
-            Li = self._lowrank[:, self._i(label), :]
-            return (Li.real ** 2 + Li.imag ** 2).sum(axis=1)
+            cache = self.__dict__.setdefault("_psd_cache", {})
+            if label not in cache:
+                Li = self._lowrank[:, self._i(label), :]
+                cache[label] = (Li.real ** 2 + Li.imag ** 2).sum(axis=1)
+            return cache[label]
         return np.maximum(np.real(self.csd(label, label)), 0.0)
 
     def coherence(self, a: str, b: str) -> np.ndarray:
@@ -321,7 +324,8 @@ class Spectrum:
             return {s: self.variance(s, warn=warn) for s in self._labels}
         g = self.psd(label)
         var = float(np.trapezoid(g, self._f))
-        if warn and var > 0:
+        # (an analytically vanishing output, RMS < 1e-12 in SI units, is round-off: no check)
+        if warn and var > 1e-24:
             tail, up, low = self._tail_estimate(label)
             if tail > 0.01:
                 grid = f"{self._f[0]:.3g}–{self._f[-1]:.3g} Hz"
@@ -378,7 +382,12 @@ class Spectrum:
             ff, gg = f[sel], g[sel]
             if np.any(gg <= 0) or np.any(ff <= 0) or ff.size < 2 or ff[-1] / ff[0] < 1.0001:
                 continue
-            slope, icpt = np.polyfit(np.log(ff), np.log(gg), 1)
+            lx, ly = np.log(ff), np.log(gg)
+            mx, my = lx.mean(), ly.mean()
+            slope = float(((lx - mx) * (ly - my)).sum() / ((lx - mx) ** 2).sum())
+            icpt = my - slope * mx
+            if np.std(ly - (icpt + slope * lx)) > 1.5:
+                continue  # no trend (e.g. round-off of an analytically vanishing PSD)
             edge_f = f[-1] if upper else f[0]
             edge_g = float(np.exp(icpt + slope * np.log(edge_f)))
             slopes[0 if upper else 1] = slope

@@ -134,3 +134,27 @@ def test_bad_grid_and_outputs():
         rv.analyze(car, ISO8608("C"), 20.0, outputs=["body.jerk"])
     with pytest.raises(TypeError, match="road: must be a road PSD model"):
         rv.analyze(car, 256e-6, 20.0)
+
+
+@pytest.mark.parametrize("coherence", [rv.road.FullyCorrelated(), Isotropic(),
+                                       rv.road.Shift(0.3, width=1.8)], ids=["full", "iso", "shift"])
+def test_fused_modal_analysis_equals_reference_solve_path(library_model, coherence):
+    """analyze() evaluates the response factor in modal form without forming H; compare with
+    the reference: stacked solves for H, then H G_in H^H with the full input matrix."""
+    f = np.geomspace(0.2, 60.0, 2500)
+    res = rv.analyze(library_model, ISO8608("C"), 17.0, f, coherence=coherence,
+                     check_grid=False)
+    H = library_model.frf(f, method="solve")
+    S = rv.road.excitation(ISO8608("C"), f, 17.0, library_model.wheel_positions,
+                           coherence=coherence).data
+    ref = np.einsum("fpi,fij,fqj->fpq", H.H, S, np.conj(H.H))
+    # round-off scale of each output: its incoherent sum over the wheels (outputs that vanish
+    # by symmetry, e.g. roll on identical tracks, are pure cancellation)
+    scale = np.einsum("fpi,fii->fp", np.abs(H.H) ** 2, S.real).max(axis=0)
+    for i, name in enumerate(H.outputs):
+        np.testing.assert_allclose(res.psd(name), ref[:, i, i].real, rtol=1e-9,
+                                   atol=1e-12 * scale[i])
+    a, b = H.outputs[0], H.outputs[-1]
+    np.testing.assert_allclose(res.spectrum.csd(a, b), ref[:, 0, -1], rtol=1e-9,
+                               atol=1e-12 * np.sqrt(scale[0] * scale[-1]))
+    np.testing.assert_allclose(res.frf.H, H.H, rtol=1e-9, atol=1e-9 * np.abs(H.H).max())

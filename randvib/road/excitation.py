@@ -130,6 +130,13 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
     # factor G_in = L L^H with L = sqrt(G) diag(phase) E F, Gamma = F F^H per frequency
     if len(track_y) == 1:
         F = np.ones((f.size, 1, 1), complex)
+    elif len(track_y) == 2:
+        # Cholesky of [[1, g], [g*, 1]]: [[1, 0], [g*, sqrt(1 - |g|²)]]
+        g = gam[:, 0, 1]
+        F = np.zeros((f.size, 2, 2), complex)
+        F[:, 0, 0] = 1.0
+        F[:, 1, 0] = np.conj(g)
+        F[:, 1, 1] = np.sqrt(np.clip(1.0 - np.abs(g) ** 2, 0.0, None))
     else:
         lam, U = np.linalg.eigh(gam)
         F = U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]

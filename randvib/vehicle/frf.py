@@ -137,6 +137,53 @@ def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto
                tuple(o.units[i] for i in idx))
 
 
+def output_modal_maps(vehicle, outputs: Sequence[str] | None = None):
+    """Modal output maps ``(lam, P, R, C_eff, D0, D1, D2)`` so that for every frequency
+
+    ``H_y(w) = C_eff diag(1/(i w - lam)) (P + i w R) + D0 + i w D1 + (i w)² D2``
+
+    (from ``i w q = lam q + u`` applied to the velocity and acceleration maps); None when the
+    modal form is ill-conditioned."""
+    fac = modal_factors(vehicle)
+    if fac is None:
+        return None
+    lam, Vt, P, R = fac
+    o = vehicle.outputs
+    idx = o.index(outputs)
+    Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
+    Cq, Cv, Ca = Dq @ Vt, Dv @ Vt, Da @ Vt
+    Ceff = Cq + Cv * lam + Ca * lam ** 2
+    CvL = Cv + Ca * lam
+    return lam, P, R, Ceff, CvL @ P + Ex, CvL @ R + Ca @ P + Ev, Ca @ R, idx
+
+
+def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray | None:
+    """``Y = H_y L`` (nf, p, T) for an input factor ``L`` (nf, N, T) without forming H.
+
+    ``u = (P + i w R) L`` and ``Y = [C_eff | D0 D1 D2] [u/(i w - lam); L; i w L; (i w)² L]``,
+    evaluated as two matrix products over all frequencies. None if not applicable."""
+    maps = output_modal_maps(vehicle, outputs)
+    if maps is None:
+        return None
+    lam, P, R, Ceff, D0, D1, D2, _ = maps
+    f = np.asarray(f, dtype=float)
+    w = _TWO_PI * f
+    nf, N, T = input_factor.shape
+    iw = np.repeat(1j * w, T)
+    Lm = np.ascontiguousarray(np.moveaxis(input_factor, 0, 1)).reshape(N, nf * T)
+    L2 = np.vstack([Lm, iw * Lm])
+    u = np.concatenate([P, R], axis=1) @ L2                       # (2n, nf T)
+    a = -lam.real[:, None]
+    b = w[None, :] - lam.imag[:, None]
+    den = a * a + b * b
+    rec = np.empty(den.shape, complex)
+    np.divide(np.broadcast_to(a, den.shape), den, out=rec.real)
+    np.divide(-b, den, out=rec.imag)
+    u = (u.reshape(-1, nf, T) * rec[:, :, None]).reshape(-1, nf * T)
+    Y = Ceff @ u + np.concatenate([D0, D1, D2], axis=1) @ np.vstack([L2, iw * iw * Lm])
+    return np.ascontiguousarray(np.moveaxis(Y.reshape(-1, nf, T), 1, 0))
+
+
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:
     """Warn for every mode inside the grid whose half-power band holds < ``min_points``.
 
