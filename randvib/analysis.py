@@ -8,6 +8,7 @@ contact-force cross-spectra of seed 003 eq. 89–92 (mean contact force = static
 from __future__ import annotations
 
 from collections.abc import Sequence
+
 import numpy as np
 
 from ._validate import as_frequency_grid, check_speed

@@ -203,6 +203,7 @@ class RideIndices:
         the periodic part is not Gaussian).
         """
         sp = res.spectrum
+        sp.psd_all()  # every auto-spectrum in one pass (factored spectra)
 
         def var(label):
             v = sp.variance(label)
@@ -216,7 +217,10 @@ class RideIndices:
         seat = "seat.accel" if "seat.accel" in sp else "body.accel"
         aw = float("nan")
         if seat in sp:
-            aw2 = weighted_rms(sp.f, sp.psd(seat), "Wk") ** 2
+            wk2 = sp.__dict__.get("_wk2")
+            if wk2 is None:
+                wk2 = sp.__dict__["_wk2"] = np.abs(weighting("Wk", sp.f)) ** 2
+            aw2 = float(np.trapezoid(wk2 * sp.psd(seat), sp.f))
             if lines is not None and seat in lines.labels:
                 aw2 += lines.weighted_variance(seat, lambda f: weighting("Wk", f))
             aw = float(np.sqrt(aw2))

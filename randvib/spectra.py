@@ -361,6 +361,38 @@ class Spectrum:
         """
         return self._tail_estimate(label)[0]
 
+    def _tail_points(self):
+        """Index sets of the grid's two ends used by the tail fits (cached)."""
+        cached = self.__dict__.get("_tails")
+        if cached is None:
+            f = self._f
+            up = np.flatnonzero(f >= f[-1] / 1.5)
+            if up.size < 4:
+                up = np.arange(max(f.size - 4, 0), f.size)
+            low = np.flatnonzero(f <= 1.5 * f[0])
+            if low.size < 4:
+                low = np.arange(min(4, f.size))
+            ends = []
+            for sel in (up, low):
+                ff = f[sel]
+                ok = bool(np.all(ff > 0)) and ff.size >= 2 and ff[-1] / ff[0] >= 1.0001
+                lx = np.log(ff) if ok else None
+                lxc = lx - lx.mean() if ok else None
+                ends.append((sel, ok, lx, lxc, float((lxc ** 2).sum()) if ok else 0.0))
+            cached = self.__dict__["_tails"] = tuple(ends)
+        return cached
+
+    def psd_all(self) -> np.ndarray:
+        """Auto-spectra of every signal at once, shape (nf, p) [unit²/Hz] (cached)."""
+        cache = self.__dict__.setdefault("_psd_cache", {})
+        if self._data is None and self._lowrank is not None:
+            L = self._lowrank
+            G = (L.real ** 2 + L.imag ** 2).sum(axis=2)
+            for i, lab in enumerate(self._labels):
+                cache.setdefault(lab, G[:, i])
+            return G
+        return np.stack([self.psd(lab) for lab in self._labels], axis=1)
+
     def _tail_estimate(self, label: str) -> tuple[float, float, float]:
         """(fraction outside, fitted upper slope, fitted lower slope)."""
         f, g = self._f, np.maximum(self.psd(label), 0.0)
@@ -370,22 +402,16 @@ class Spectrum:
             return 0.0, *slopes
         tails = 0.0
         ends = [True] + ([False] if f[0] > 0 else [])
+        points = self._tail_points()
         for upper in ends:
-            if upper:
-                sel = np.flatnonzero(f >= f[-1] / 1.5)
-                if sel.size < 4:
-                    sel = np.arange(max(f.size - 4, 0), f.size)
-            else:
-                sel = np.flatnonzero(f <= 1.5 * f[0])
-                if sel.size < 4:
-                    sel = np.arange(min(4, f.size))
-            ff, gg = f[sel], g[sel]
-            if np.any(gg <= 0) or np.any(ff <= 0) or ff.size < 2 or ff[-1] / ff[0] < 1.0001:
+            sel, ok, lx, lxc, sxx = points[0 if upper else 1]
+            gg = g[sel]
+            if not ok or np.any(gg <= 0):
                 continue
-            lx, ly = np.log(ff), np.log(gg)
-            mx, my = lx.mean(), ly.mean()
-            slope = float(((lx - mx) * (ly - my)).sum() / ((lx - mx) ** 2).sum())
-            icpt = my - slope * mx
+            ly = np.log(gg)
+            my = ly.mean()
+            slope = float(lxc @ (ly - my) / sxx)
+            icpt = my - slope * (lx[0] - lxc[0])
             if np.std(ly - (icpt + slope * lx)) > 1.5:
                 continue  # no trend (e.g. round-off of an analytically vanishing PSD)
             edge_f = f[-1] if upper else f[0]

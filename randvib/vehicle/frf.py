@@ -170,18 +170,24 @@ def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray 
     w = _TWO_PI * f
     nf, N, T = input_factor.shape
     iw = np.repeat(1j * w, T)
-    Lm = np.ascontiguousarray(np.moveaxis(input_factor, 0, 1)).reshape(N, nf * T)
-    L2 = np.vstack([Lm, iw * Lm])
-    u = np.concatenate([P, R], axis=1) @ L2                       # (2n, nf T)
+    # Z = [q ; L ; i w L ; (i w)² L] in one buffer, (2n + 3N, nf T)
+    m = P.shape[0]
+    Z = np.empty((m + 3 * N, nf * T), complex)
+    Lm = Z[m:m + N]
+    Lm[:] = np.moveaxis(input_factor, 0, 1).reshape(N, nf * T)
+    np.multiply(Lm, iw, out=Z[m + N:m + 2 * N])
+    np.multiply(Z[m + N:m + 2 * N], iw, out=Z[m + 2 * N:])
+    np.matmul(np.concatenate([P, R], axis=1), Z[m:m + 2 * N], out=Z[:m])   # u
     a = -lam.real[:, None]
     b = w[None, :] - lam.imag[:, None]
     den = a * a + b * b
     rec = np.empty(den.shape, complex)
     np.divide(np.broadcast_to(a, den.shape), den, out=rec.real)
     np.divide(-b, den, out=rec.imag)
-    u = (u.reshape(-1, nf, T) * rec[:, :, None]).reshape(-1, nf * T)
-    Y = Ceff @ u + np.concatenate([D0, D1, D2], axis=1) @ np.vstack([L2, iw * iw * Lm])
-    return np.ascontiguousarray(np.moveaxis(Y.reshape(-1, nf, T), 1, 0))
+    q = Z[:m].reshape(m, nf, T)
+    q *= rec[:, :, None]                                                    # q = u/(iw-lam)
+    Y = np.concatenate([Ceff, D0, D1, D2], axis=1) @ Z                     # (p, nf T)
+    return np.moveaxis(Y.reshape(-1, nf, T), 1, 0)                         # (nf, p, T) view
 
 
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:
