@@ -1,0 +1,54 @@
+"""Teaching notebooks: stored without outputs, and executed (their closing asserts are tests)."""
+
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
+HOOK = Path(__file__).resolve().parents[1] / ".githooks" / "pre-commit"
+
+
+def _outputs(path):
+    nb = json.loads(path.read_text())
+    return [i for i, c in enumerate(nb["cells"]) if c["cell_type"] == "code"
+            and (c.get("outputs") or c.get("execution_count") is not None)]
+
+
+def test_there_are_notebooks():
+    assert len(NOTEBOOKS) >= 6
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_stored_without_outputs(path):
+    assert _outputs(path) == [], f"{path.name}: clear the outputs before committing"
+
+
+def test_hook_rejects_a_notebook_with_outputs(tmp_path):
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    subprocess.run(["git", "init", "-q", str(repo)], check=True)
+    nb = json.loads(NOTEBOOKS[0].read_text())
+    nb["cells"][1]["outputs"] = [{"output_type": "stream", "name": "stdout", "text": "x"}]
+    nb["cells"][1]["execution_count"] = 1
+    (repo / "a.ipynb").write_text(json.dumps(nb))
+    subprocess.run(["git", "-C", str(repo), "add", "a.ipynb"], check=True)
+    run = subprocess.run(["bash", str(HOOK)], cwd=repo, capture_output=True, text=True)
+    assert run.returncode == 1 and "carry outputs" in run.stdout
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_notebook_executes_in_under_a_minute(path):
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.read(path, as_version=4)
+    start = time.perf_counter()
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
+                            resources={"metadata": {"path": str(path.parent)}}).execute()
+    elapsed = time.perf_counter() - start
+    assert elapsed < 60, f"{path.name} took {elapsed:.0f} s"
+    assert sys.version_info >= (3, 11)
