@@ -60,11 +60,13 @@ def frf_pipeline(nf: int, repeat: int, with_loop: bool = True) -> dict:
     w = 2 * np.pi * f
     P0 = np.array(list(car.static_loads.values()))
 
-    def ours():
+    def ours(check=False):
         car._modal_cache = None  # include the eigen-decomposition every time
         res = rv.analyze(car, ROAD, SPEED, f, coherence=COHERENCE, outputs=RIDE_OUTPUTS,
-                         check_grid=False)
-        return RideIndices.from_analysis(res)
+                         check_grid=check)
+        # the baselines do no grid/truncation diagnostics; time randvib without them too,
+        # and report the diagnostics' cost separately
+        return RideIndices.from_analysis(res, check=check)
 
     def with_control():
         sys = car.to_statespace(RIDE_OUTPUTS)
@@ -94,8 +96,10 @@ def frf_pipeline(nf: int, repeat: int, with_loop: bool = True) -> dict:
     assert abs(a.weighted_accel_rms / aw_c - 1) < 1e-9
     assert abs(a.dlc["RR"] / dlc_c[3] - 1) < 1e-9
     t_ours = best(ours, repeat)
+    t_checked = best(lambda: ours(check=True), repeat)
     t_ctrl = best(with_control, max(2, repeat // 2))
-    out = {"t_randvib": t_ours, "t_control": t_ctrl, "frf_vs_control": t_ctrl / t_ours}
+    out = {"t_randvib": t_ours, "t_randvib_with_checks": t_checked, "t_control": t_ctrl,
+           "frf_vs_control": t_ctrl / t_ours}
     if with_loop:
         t_loop = best(loop, 2)
         out.update(t_loop=t_loop, frf_vs_loop=t_loop / t_ours)
@@ -306,7 +310,9 @@ def main(argv=None) -> dict:
           f"{results['total_s']:.0f} s")
     print(f"{'measure':<28s}{'value':>14s}{'target':>10s}  detail")
     rows = [
-        ("frf_vs_control", f"randvib {1e3 * results['frf']['t_randvib']:.1f} ms vs control "
+        ("frf_vs_control", f"randvib {1e3 * results['frf']['t_randvib']:.1f} ms "
+                           f"({1e3 * results['frf']['t_randvib_with_checks']:.1f} ms with grid "
+                           f"and truncation checks) vs control "
                            f"{1e3 * results['frf']['t_control']:.1f} ms (7-DOF, 4096 f)"),
         ("frf_vs_loop", f"loop {1e3 * results['frf']['t_loop']:.1f} ms"),
         ("sweep_designs_per_s", f"{results['sweep']['designs']} designs x 1024 f in "

@@ -160,7 +160,7 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
         idx = vehicle.outputs.index(outputs)
         labels = [vehicle.outputs.labels[i] for i in idx]
         units = [vehicle.outputs.units[i] for i in idx]
-        spectrum = Spectrum.from_factor(f, Y, labels, units)
+        spectrum = Spectrum._from_trusted_factor(f, Y, labels, units)
         return Analysis(vehicle, road, coherence, v, f, None, S_in, spectrum, outputs)
     H = frf(vehicle, f, outputs=outputs)
     spectrum = Spectrum.from_frf(f, H.H, S_in, H.outputs, H.units)

@@ -112,9 +112,9 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
     if S_in is None or S_in.labels != tuple(m0.wheel_names) or S_in.f.shape != f.shape \
             or np.any(S_in.f != f):
         S_in = excitation(road, f, speed, pos0, coherence=coherence)
-    L = S_in._lowrank                                            # (nf, N, T)
-    nf, _, T = L.shape
-    Lmat = np.ascontiguousarray(np.moveaxis(L, 0, 1)).reshape(N, nf * T)  # (N, nf T)
+    L = S_in._lowrank                                            # (N, nf, T)
+    _, nf, T = L.shape
+    Lmat = L.reshape(N, nf * T)                                  # (N, nf T)
     iw_rep = np.repeat(iw, T)                                    # matches (nf, T) flattening
     L2 = np.vstack([Lmat, iw_rep * Lmat])                        # [L; i w L]
     L3 = np.vstack([L2, iw_rep ** 2 * Lmat])                     # [L; i w L; (i w)² L]

@@ -194,19 +194,23 @@ class RideIndices:
         return "\n".join(lines)
 
     @classmethod
-    def from_analysis(cls, res: Analysis, lines=None) -> RideIndices:
+    def from_analysis(cls, res: Analysis, lines=None, *, check: bool = True) -> RideIndices:
         """Compute the indices from an :class:`~randvib.analysis.Analysis` result.
 
         ``lines`` (a :class:`~randvib.periodic.LineSpectrum`, e.g. of slab joints) adds its
         periodic mean squares to the random ones; lift-off probability and the damage factor
         then treat the combined load as Gaussian with the combined sigma (an approximation:
-        the periodic part is not Gaussian).
+        the periodic part is not Gaussian). ``check=False`` skips the variance-truncation
+        diagnostics (for speed in loops whose grid has been checked once).
         """
         sp = res.spectrum
-        sp.psd_all()  # every auto-spectrum in one pass (factored spectra)
+        wanted = [lab for lab in sp.labels if lab in ("body.accel", "body.pitch_accel",
+                                                       "body.roll_accel", "seat.accel")
+                  or lab.startswith("stroke") or lab.endswith(".force")]
+        variances = sp.variances(wanted, warn=check)  # one pass over the factored spectrum
 
         def var(label):
-            v = sp.variance(label)
+            v = variances[label] if label in variances else sp.variance(label, warn=check)
             if lines is not None and label in lines.labels:
                 v += lines.variance(label)
             return v

@@ -117,11 +117,11 @@ class Spectrum:
         spec = cls(f, None, labels, units)
         H = np.asarray(frf, dtype=complex)
         if isinstance(input_spectrum, Spectrum) and input_spectrum._lowrank is not None:
-            L = input_spectrum._lowrank
-            if H.ndim != 3 or L.shape[:2] != (H.shape[0], H.shape[2]):
+            L = input_spectrum._lowrank                                   # (N, nf, r)
+            if H.ndim != 3 or (L.shape[1], L.shape[0]) != (H.shape[0], H.shape[2]):
                 raise ValueError(f"frf: shape {H.shape} does not match the input factor "
                                  f"{L.shape}")
-            spec._lowrank = H @ L
+            spec._lowrank = np.ascontiguousarray(np.einsum("fpj,jfr->pfr", H, L))
             return spec
         S = np.asarray(input_spectrum.data if isinstance(input_spectrum, Spectrum)
                        else input_spectrum, dtype=complex)
@@ -136,14 +136,35 @@ class Spectrum:
         return spec
 
     @classmethod
-    def from_factor(cls, f, factor, labels, units=None) -> Spectrum:
-        """A spectral matrix given by a factor ``G = L L^H``, ``L`` of shape (nf, p, r)."""
+    def from_factor(cls, f, factor, labels, units=None, *, layout: str = "fpr") -> Spectrum:
+        """A spectral matrix given by a factor ``G = L L^H``.
+
+        ``factor`` has shape (nf, p, r) (``layout="fpr"``, default) or (p, nf, r)
+        (``layout="pfr"``, the internal storage, taken without a copy when contiguous).
+        """
         spec = cls(f, None, labels, units)
         L = check_finite_array("factor", factor, ndim=3, dtype=complex)
-        if L.shape[:2] != (spec._f.size, len(spec._labels)):
-            raise ValueError(f"factor: expected shape ({spec._f.size}, {len(spec._labels)}, r), "
-                             f"got {L.shape}")
-        spec._lowrank = L
+        if layout == "fpr":
+            L = np.moveaxis(L, 1, 0)
+        elif layout != "pfr":
+            raise ValueError(f"layout: must be 'fpr' or 'pfr', got {layout!r}")
+        if L.shape[:2] != (len(spec._labels), spec._f.size):
+            raise ValueError(f"factor: expected {len(spec._labels)} signals on "
+                             f"{spec._f.size} frequencies, got shape {factor.shape}")
+        spec._lowrank = np.ascontiguousarray(L)
+        return spec
+
+    @classmethod
+    def _from_trusted_factor(cls, f, factor, labels, units) -> Spectrum:
+        """Internal: a (p, nf, r) factor computed by randvib itself (no re-validation)."""
+        spec = cls.__new__(cls)
+        spec._f = f
+        spec._labels = tuple(labels)
+        spec._index = {name: i for i, name in enumerate(spec._labels)}
+        spec._units = cls._normalize_units(units, len(spec._labels))
+        spec._factors = None
+        spec._data = None
+        spec._lowrank = np.ascontiguousarray(factor)
         return spec
 
     @classmethod
@@ -190,7 +211,7 @@ class Spectrum:
         if self._data is None:
             if self._lowrank is not None:
                 L = self._lowrank
-                self._data = L @ np.conj(np.swapaxes(L, 1, 2))
+                self._data = np.einsum("pfr,qfr->fpq", L, np.conj(L))
             else:
                 H, S = self._factors
                 self._data = np.einsum("fpi,fij,fqj->fpq", H, S, np.conj(H), optimize=True)
@@ -227,7 +248,7 @@ class Spectrum:
             return self._data[:, i, j]
         if self._lowrank is not None:
             L = self._lowrank
-            return np.einsum("fr,fr->f", L[:, i, :], np.conj(L[:, j, :]))
+            return np.einsum("fr,fr->f", L[i], np.conj(L[j]))
         H, S = self._factors
         return np.einsum("fi,fij,fj->f", H[:, i, :], S, np.conj(H[:, j, :]))
 
@@ -238,8 +259,8 @@ class Spectrum:
         if self._data is None and self._lowrank is not None:
             cache = self.__dict__.setdefault("_psd_cache", {})
             if label not in cache:
-                Li = self._lowrank[:, self._i(label), :]
-                cache[label] = (Li.real ** 2 + Li.imag ** 2).sum(axis=1)
+                Li = self._lowrank[self._i(label)].view(np.float64)
+                cache[label] = np.einsum("fr,fr->f", Li, Li)
             return cache[label]
         return np.maximum(np.real(self.csd(label, label)), 0.0)
 
@@ -258,7 +279,7 @@ class Spectrum:
         idx = [self._i(s) for s in labels]
         units = [self._units[i] for i in idx]
         if self._data is None and self._lowrank is not None:
-            return Spectrum.from_factor(self._f, self._lowrank[:, idx, :], labels, units)
+            return Spectrum.from_factor(self._f, self._lowrank[idx], labels, units, layout="pfr")
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f, H[:, idx, :], S, labels, units)
@@ -270,8 +291,8 @@ class Spectrum:
         if keep.sum() < 2:
             raise ValueError(f"band: fewer than two frequencies in [{f_min}, {f_max}] Hz")
         if self._data is None and self._lowrank is not None:
-            return Spectrum.from_factor(self._f[keep], self._lowrank[keep], self._labels,
-                                        self._units)
+            return Spectrum.from_factor(self._f[keep], self._lowrank[:, keep], self._labels,
+                                        self._units, layout="pfr")
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f[keep], H[keep], S[keep], self._labels, self._units)
@@ -342,6 +363,56 @@ class Spectrum:
                 warnings.warn(msg, VarianceTruncationWarning, stacklevel=3)
         return var
 
+    def variances(self, labels, *, warn: bool = True) -> dict[str, float]:
+        """Variances of several signals at once (same checks as :meth:`variance`)."""
+        labels = list(labels)
+        G = self.psd_all()[:, [self._i(s) for s in labels]]
+        return self._variances_from(G, labels, warn)
+
+    def _variances_from(self, G, labels, warn) -> dict[str, float]:
+        f = self._f
+        var = np.trapezoid(G, f, axis=0)
+        out = {s: float(v) for s, v in zip(labels, var, strict=True)}
+        if not warn:
+            return out
+        check = [k for k, v in enumerate(var) if v > 1e-24]
+        if not check:
+            return out
+        Gc = np.maximum(G[:, check], 0.0)
+        tails = np.zeros(len(check))
+        slopes = np.full((2, len(check)), np.nan)
+        ends = [True] + ([False] if f[0] > 0 else [])
+        points = self._tail_points()
+        for upper in ends:
+            sel, ok, lx, lxc, sxx = points[0 if upper else 1]
+            if not ok:
+                continue
+            gg = Gc[sel]
+            good = np.all(gg > 0, axis=0)
+            with np.errstate(divide="ignore"):
+                ly = np.log(np.where(gg > 0, gg, 1.0))
+            my = ly.mean(axis=0)
+            slope = lxc @ (ly - my) / sxx
+            icpt = my - slope * (lx[0] - lxc[0])
+            resid = np.std(ly - (icpt + np.outer(lx, slope)), axis=0)
+            good &= resid <= 1.5
+            edge_f = f[-1] if upper else f[0]
+            edge_g = np.exp(icpt + slope * np.log(edge_f))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                if upper:
+                    t = np.where(slope < -1.0, edge_g * edge_f / (-slope - 1.0), np.inf)
+                else:
+                    t = np.where(slope > -1.0, edge_g * edge_f / (slope + 1.0), np.inf)
+            tails += np.where(good, t, 0.0)
+            slopes[0 if upper else 1] = np.where(good, slope, np.nan)
+        frac = np.minimum(tails / var[check], 1.0)
+        frac[~np.isfinite(frac)] = 1.0
+        for c, k in enumerate(check):
+            if frac[c] > 0.01:
+                # re-run the scalar check for its message (rare: only when warning)
+                self.variance(labels[k], warn=True)
+        return out
+
     def rms(self, label: str | None = None, *, warn: bool = True):
         """Root-mean-square value [unit] (dict over all signals when ``label`` is None)."""
         if label is None:
@@ -386,11 +457,11 @@ class Spectrum:
         """Auto-spectra of every signal at once, shape (nf, p) [unit²/Hz] (cached)."""
         cache = self.__dict__.setdefault("_psd_cache", {})
         if self._data is None and self._lowrank is not None:
-            L = self._lowrank
-            G = (L.real ** 2 + L.imag ** 2).sum(axis=2)
+            V = self._lowrank.view(np.float64)                            # (p, nf, 2r)
+            G = np.einsum("pfr,pfr->pf", V, V)
             for i, lab in enumerate(self._labels):
-                cache.setdefault(lab, G[:, i])
-            return G
+                cache.setdefault(lab, G[i])
+            return G.T
         return np.stack([self.psd(lab) for lab in self._labels], axis=1)
 
     def _tail_estimate(self, label: str) -> tuple[float, float, float]:

@@ -112,8 +112,13 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
     n = f / v
     G = road.temporal(f, v)
     track_y, track_of = _tracks(pos, track_tol)
-    gam = track_coherence_matrix(n, track_y, coherence, road)
-    mag = np.abs(gam)
+    if len(track_y) == 2:  # one coherence function: no matrix needed
+        g = np.asarray(coherence(n, track_y[0] - track_y[1], road))
+        mag = np.abs(g)
+        gam = None
+    else:
+        gam = track_coherence_matrix(n, track_y, coherence, road)
+        mag = np.abs(gam)
     if np.any(mag > 1.0 + 1e-9):
         raise ValueError(f"coherence: {coherence!r} returned |gamma| > 1 (max {mag.max():.6g})")
     if check_psd and len(track_y) > 2:
@@ -126,19 +131,28 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
                 "model that is consistent for more than two tracks (Isotropic, Shift with width)"
             )
     x = np.array([w.x for w in pos])
-    phase = np.exp(1j * _TWO_PI * f[:, None] * x[None, :] / v)          # (nf, N)
+    # e^{i w x_j / v}; a phase common to all wheels cancels in L L^H, so measure x from the
+    # front-most wheel and evaluate the exponential once per distinct offset
+    offsets, which = np.unique(x - x.max(), return_inverse=True)
+    ph = np.ones((f.size, offsets.size), complex)
+    for k, d in enumerate(offsets):
+        if d != 0.0:
+            ang = (_TWO_PI * d / v) * f
+            ph[:, k].real = np.cos(ang)
+            ph[:, k].imag = np.sin(ang)
+    phase = ph[:, which]                                                  # (nf, N)
     # factor G_in = L L^H with L = sqrt(G) diag(phase) E F, Gamma = F F^H per frequency
     if len(track_y) == 1:
         F = np.ones((f.size, 1, 1), complex)
     elif len(track_y) == 2:
         # Cholesky of [[1, g], [g*, 1]]: [[1, 0], [g*, sqrt(1 - |g|²)]]
-        g = gam[:, 0, 1]
         F = np.zeros((f.size, 2, 2), complex)
         F[:, 0, 0] = 1.0
         F[:, 1, 0] = np.conj(g)
-        F[:, 1, 1] = np.sqrt(np.clip(1.0 - np.abs(g) ** 2, 0.0, None))
+        F[:, 1, 1] = np.sqrt(np.clip(1.0 - mag ** 2, 0.0, None))
     else:
         lam, U = np.linalg.eigh(gam)
         F = U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]
-    L = np.sqrt(G)[:, None, None] * phase[:, :, None] * F[:, track_of, :]
-    return Spectrum.from_factor(f, L, [w.name for w in pos], units="m")
+    # build the factor wheel-major, (N, nf, T): the layout Spectrum stores
+    L = (np.sqrt(G)[None, :, None] * phase.T[:, :, None]) * np.moveaxis(F[:, track_of, :], 1, 0)
+    return Spectrum._from_trusted_factor(f, L, [w.name for w in pos], "m")

@@ -158,26 +158,26 @@ def output_modal_maps(vehicle, outputs: Sequence[str] | None = None):
 
 
 def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray | None:
-    """``Y = H_y L`` (nf, p, T) for an input factor ``L`` (nf, N, T) without forming H.
+    """``Y = H_y L`` (p, nf, T) for an input factor ``L`` (N, nf, T) without forming H.
 
-    ``u = (P + i w R) L`` and ``Y = [C_eff | D0 D1 D2] [u/(i w - lam); L; i w L; (i w)² L]``,
-    evaluated as two matrix products over all frequencies. None if not applicable."""
+    ``u = (P + i w R) L`` and ``Y = [C_eff | D0 D1] [u/(i w - lam); L; i w L]``, evaluated as
+    two matrix products over all frequencies (``D2 = Ca R`` vanishes identically: the top
+    right block of ``V V^-1 = I``). None if not applicable."""
     maps = output_modal_maps(vehicle, outputs)
     if maps is None:
         return None
-    lam, P, R, Ceff, D0, D1, D2, _ = maps
+    lam, P, R, Ceff, D0, D1, _d2, _ = maps  # D2 = Ca R vanishes identically
     f = np.asarray(f, dtype=float)
     w = _TWO_PI * f
-    nf, N, T = input_factor.shape
+    N, nf, T = input_factor.shape
     iw = np.repeat(1j * w, T)
-    # Z = [q ; L ; i w L ; (i w)² L] in one buffer, (2n + 3N, nf T)
+    # Z = [q ; L ; i w L] in one buffer, (2n + 2N, nf T)
     m = P.shape[0]
-    Z = np.empty((m + 3 * N, nf * T), complex)
+    Z = np.empty((m + 2 * N, nf * T), complex)
     Lm = Z[m:m + N]
-    Lm[:] = np.moveaxis(input_factor, 0, 1).reshape(N, nf * T)
+    Lm[:] = input_factor.reshape(N, nf * T)
     np.multiply(Lm, iw, out=Z[m + N:m + 2 * N])
-    np.multiply(Z[m + N:m + 2 * N], iw, out=Z[m + 2 * N:])
-    np.matmul(np.concatenate([P, R], axis=1), Z[m:m + 2 * N], out=Z[:m])   # u
+    np.matmul(np.concatenate([P, R], axis=1), Z[m:], out=Z[:m])           # u
     a = -lam.real[:, None]
     b = w[None, :] - lam.imag[:, None]
     den = a * a + b * b
@@ -186,8 +186,8 @@ def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray 
     np.divide(-b, den, out=rec.imag)
     q = Z[:m].reshape(m, nf, T)
     q *= rec[:, :, None]                                                    # q = u/(iw-lam)
-    Y = np.concatenate([Ceff, D0, D1, D2], axis=1) @ Z                     # (p, nf T)
-    return np.moveaxis(Y.reshape(-1, nf, T), 1, 0)                         # (nf, p, T) view
+    Y = np.concatenate([Ceff, D0, D1], axis=1) @ Z                         # (p, nf T)
+    return Y.reshape(-1, nf, T)
 
 
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:

@@ -83,7 +83,10 @@ class Outputs:
     def index(self, names: Sequence[str] | None) -> list[int]:
         if names is None:
             return list(range(len(self.labels)))
-        lookup = {s: i for i, s in enumerate(self.labels)}
+        lookup = self.__dict__.get("_lookup")
+        if lookup is None:
+            lookup = {s: i for i, s in enumerate(self.labels)}
+            object.__setattr__(self, "_lookup", lookup)
         out = []
         for s in names:
             if s not in lookup:
