@@ -105,3 +105,19 @@ def test_version_and_help():
         r = subprocess.run([sys.executable, "-m", "randvib.cli", *cmd, "--help"],
                            capture_output=True, text=True)
         assert r.returncode == 0 and "usage" in r.stdout
+
+
+def test_readme_python_examples_run(tmp_path, monkeypatch):
+    """The README's tour is executed as written (one namespace, in order)."""
+    import warnings
+
+    readme = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, flags=re.S)
+    assert len(blocks) >= 2
+    monkeypatch.chdir(tmp_path)
+    ns: dict = {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rv.warnings.RandvibWarning)
+        for block in blocks:
+            exec(compile(block, "README.md", "exec"), ns)
+    assert ns["ri"].dlc and ns["crossing"].dif() > 0 and ns["table"].shape == (3, 3)
