@@ -64,7 +64,7 @@ def _needed_outputs(model, indices):
 
 
 def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indices,
-                         chunk: int = 48, excitation_spectrum=None):
+                         chunk: int | None = None, excitation_spectrum=None):
     """Ride indices for ``designs`` (list of parameter dicts); None when the fast path does
     not apply (then the caller evaluates design by design)."""
     if f is None or not designs:
@@ -117,9 +117,16 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
     Lmat = L.reshape(N, nf * T)                                  # (N, nf T)
     iw_rep = np.repeat(iw, T)                                    # matches (nf, T) flattening
     L2 = np.vstack([Lmat, iw_rep * Lmat])                        # [L; i w L]
-    L3 = np.vstack([L2, iw_rep ** 2 * Lmat])                     # [L; i w L; (i w)² L]
+    if chunk is None:  # keep the chunk's working set (~8 MB) in cache
+        chunk = int(max(4, min(64, 8e6 // (16 * (2 * n + 2 * N) * nf * T))))
     seat = "seat.accel" if "seat.accel" in outs else "body.accel"
     wk2 = np.abs(weighting("Wk", f)) ** 2
+    # trapezoid weights on f, repeated over (t, re/im) to match the float view of Y
+    wf = np.zeros(nf)
+    wf[1:] += np.diff(f) / 2
+    wf[:-1] += np.diff(f) / 2
+    wtrap = np.repeat(wf, 2 * T)
+    wk2rep = np.repeat(wk2, 2 * T)
     Fg_template = None
     Z = None
     results = []
@@ -138,9 +145,11 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
         A[:, n:, :n] = -Minv @ K
         A[:, n:, n:] = -Minv @ C
         lam, V = np.linalg.eig(A)
-        if np.any(np.linalg.cond(V) > 1e8):
-            return None
         Vinv = np.linalg.inv(V)
+        # condition number of the eigenvectors (Frobenius norms: cheap, an upper bound / n)
+        cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
+        if np.any(cond > 1e8):
+            return None
         W = Vinv[:, :, n:] @ Minv                                # (B, 2n, n)
         P, R = W @ Kf, W @ Cf                                    # (B, 2n, N)
         Vt = V[:, :n, :]
@@ -149,8 +158,7 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
         Ceff = Cq + Cv * Lam + Ca * Lam ** 2
         CvL = Cv + Ca * Lam
         D0 = CvL @ P + Ex
-        D1 = CvL @ R + Ca @ P + Ev
-        D2 = Ca @ R
+        D1 = CvL @ R + Ca @ P + Ev    # (D2 = Ca R vanishes: top right block of V V^-1 = I)
         # u = (P + i w R) L as one matrix product with the stacked [L; i w L]
         u = (np.concatenate([P, R], axis=2).reshape(B * 2 * n, 2 * N) @ L2)
         u = u.reshape(B, 2 * n, nf, T)
@@ -163,39 +171,58 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
         np.divide(a, den, out=rec.real)
         np.divide(b, den, out=rec.imag)
         np.negative(rec.imag, out=rec.imag)
-        u *= rec[..., None]
-        # Y = [C_eff | D0 D1 D2] @ [q ; L ; i w L ; (i w)² L] as one batched product
-        if Z is None or Z.shape[0] != B:
-            Z = np.empty((B, 2 * n + 3 * N, nf * T), complex)
-            Z[:, 2 * n:] = L3
-        Z[:, :2 * n] = u.reshape(B, 2 * n, nf * T)
-        Y = np.concatenate([Ceff, D0, D1, D2], axis=2) @ Z
-        Yf = Y.view(np.float64).reshape(B, p_out, nf, 2 * T)
-        psd = np.einsum("bpft,bpft->bpf", Yf, Yf)
-        var = np.trapezoid(psd, f, axis=2)                       # (B, p)
+        # Y = [C_eff | D0 D1] @ [q ; L ; i w L] as one batched product
+        if Z is None:  # one buffer for all chunks, the shared rows written once
+            Z = np.empty((min(chunk, len(designs)), 2 * n + 2 * N, nf * T), complex)
+            Z[:, 2 * n:] = L2
+        Zb = Z[:B]
+        # q = u / (i w - lam), written straight into the buffer
+        np.multiply(u, rec[..., None], out=Zb[:, :2 * n].reshape(B, 2 * n, nf, T))
+        Y = np.concatenate([Ceff, D0, D1], axis=2) @ Zb
+        # variances = trapezoid weights . sum_t |Y_t|², as one contraction over (f, t, re/im)
+        Yf = Y.view(np.float64).reshape(B, p_out, nf * 2 * T)
+        var = np.einsum("bpk,bpk,k->bp", Yf, Yf, wtrap)          # (B, p)
+        j_seat = outs.index(seat)
+        Ys = Yf[:, j_seat]
+        aw2 = np.einsum("bk,bk,k->b", Ys, Ys, wtrap * wk2rep)
         # statics: K q_s = -g m on the heave coordinates (mass on the z dofs)
         if Fg_template is None:
             Fg_template = np.array([1.0 if d.endswith(".z") else 0.0 for d in m0.dofs])
         Fg = -G_ACCEL * np.einsum("bii,i->bi", M, Fg_template)
         qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
         P0 = -np.einsum("bnj,bn->bj", Kf, qs)                   # (B, N)
-        j_seat = outs.index(seat)
-        aw = np.sqrt(np.trapezoid(psd[:, j_seat, :] * wk2, f, axis=1))
-        for b, _d in enumerate(block):
-            rms = {o: float(np.sqrt(max(var[b, i], 0.0))) for i, o in enumerate(outs)}
-            force = {wn: rms[f"tire.{wn}.force"] for wn in m0.wheel_names
-                     if f"tire.{wn}.force" in rms}
-            loads = {wn: float(P0[b, j]) for j, wn in enumerate(m0.wheel_names)}
-            dlc = {wn: force[wn] / loads[wn] for wn in force}
-            strokes = {o.split(".", 1)[1] if "." in o else o: rms[o] for o in outs
-                       if o.startswith("stroke")}
+        aw = np.sqrt(aw2)
+        # every per-design index of the chunk at once, then plain-Python dicts
+        rms_all = np.sqrt(np.maximum(var, 0.0))                         # (B, p)
+        wheels = [wn for wn in m0.wheel_names if f"tire.{wn}.force" in outs]
+        jw = [m0.wheel_names.index(wn) for wn in wheels]
+        force_all = rms_all[:, [outs.index(f"tire.{wn}.force") for wn in wheels]]
+        dlc_all = force_all / P0[:, jw]
+        lift_all = liftoff_probability(dlc_all) if dlc_all.size else dlc_all
+        dmg_all = damage_factor(dlc_all) if dlc_all.size else dlc_all
+        stroke_idx = [(o.split(".", 1)[1] if "." in o else o, i) for i, o in enumerate(outs)
+                      if o.startswith("stroke")]
+        pick = {lab: (outs.index(lab) if lab in outs else None)
+                for lab in ("body.accel", "body.pitch_accel", "body.roll_accel", "seat.accel")}
+        rms_l, aw_l = rms_all.tolist(), aw.tolist()
+        P0_l = P0.tolist()
+        f_l, d_l, li_l, dm_l = (x.tolist() for x in (force_all, dlc_all, lift_all, dmg_all))
+        for b in range(B):
+            r = rms_l[b]
             results.append(RideIndices(
                 vehicle=m0.name, road=repr(road), speed=float(speed),
-                body_accel_rms=rms.get("body.accel"), pitch_accel_rms=rms.get("body.pitch_accel"),
-                roll_accel_rms=rms.get("body.roll_accel"), seat_accel_rms=rms.get("seat.accel"),
-                weighted_accel_rms=float(aw[b]), weighted_at=seat.split(".")[0],
-                comfort=comfort_reaction(float(aw[b])), stroke_rms=strokes,
-                tire_force_rms=force, static_load=loads, dlc=dlc,
-                liftoff_probability={k: liftoff_probability(v) for k, v in dlc.items()},
-                damage_factor={k: damage_factor(v) for k, v in dlc.items()}))
+                body_accel_rms=None if pick["body.accel"] is None else r[pick["body.accel"]],
+                pitch_accel_rms=None if pick["body.pitch_accel"] is None
+                else r[pick["body.pitch_accel"]],
+                roll_accel_rms=None if pick["body.roll_accel"] is None
+                else r[pick["body.roll_accel"]],
+                seat_accel_rms=None if pick["seat.accel"] is None else r[pick["seat.accel"]],
+                weighted_accel_rms=aw_l[b], weighted_at=seat.split(".")[0],
+                comfort=comfort_reaction(aw_l[b]),
+                stroke_rms={k: r[i] for k, i in stroke_idx},
+                tire_force_rms=dict(zip(wheels, f_l[b], strict=True)),
+                static_load=dict(zip(m0.wheel_names, P0_l[b], strict=True)),
+                dlc=dict(zip(wheels, d_l[b], strict=True)),
+                liftoff_probability=dict(zip(wheels, li_l[b], strict=True)),
+                damage_factor=dict(zip(wheels, dm_l[b], strict=True))))
     return results
