@@ -14,6 +14,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -96,6 +97,12 @@ def weighting(name: str, f) -> np.ndarray:
         H = H * ((1.0 + s / (p["Q5"] * w5) + (s / w5) ** 2)
                  / (1.0 + s / (p["Q6"] * w6) + (s / w6) ** 2)) * (w5 / w6) ** 2
     return H
+
+
+@functools.lru_cache(maxsize=32)
+def _weighting_squared(name: str, f_bytes: bytes) -> np.ndarray:
+    """|W(f)|² for a frequency grid given as bytes (cached: sweeps reuse one grid)."""
+    return np.abs(weighting(name, np.frombuffer(f_bytes, dtype=np.float64))) ** 2
 
 
 def weighted_rms(f, psd, name: str = "Wk") -> float:
@@ -221,9 +228,7 @@ class RideIndices:
         seat = "seat.accel" if "seat.accel" in sp else "body.accel"
         aw = float("nan")
         if seat in sp:
-            wk2 = sp.__dict__.get("_wk2")
-            if wk2 is None:
-                wk2 = sp.__dict__["_wk2"] = np.abs(weighting("Wk", sp.f)) ** 2
+            wk2 = _weighting_squared("Wk", np.ascontiguousarray(sp.f, dtype=np.float64).tobytes())
             aw2 = float(np.trapezoid(wk2 * sp.psd(seat), sp.f))
             if lines is not None and seat in lines.labels:
                 aw2 += lines.weighted_variance(seat, lambda f: weighting("Wk", f))
