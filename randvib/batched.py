@@ -163,14 +163,14 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
         u = (np.concatenate([P, R], axis=2).reshape(B * 2 * n, 2 * N) @ L2)
         u = u.reshape(B, 2 * n, nf, T)
         # q = u / (i w - lam), the reciprocal 1/(a + i b) formed in real arithmetic
-        a = np.broadcast_to(-lam.real[:, :, None], (B, 2 * n, nf))
-        b = w[None, None, :] - lam.imag[:, :, None]
-        den = a * a
-        den += b * b
+        a = -lam.real[:, :, None]                                 # constant along f
+        b = lam.imag[:, :, None] - w[None, None, :]               # -(w - Im lam)
+        den = b * b
+        den += a * a
+        np.reciprocal(den, out=den)
         rec = np.empty((B, 2 * n, nf), complex)
-        np.divide(a, den, out=rec.real)
-        np.divide(b, den, out=rec.imag)
-        np.negative(rec.imag, out=rec.imag)
+        np.multiply(a, den, out=rec.real)
+        np.multiply(b, den, out=rec.imag)
         # Y = [C_eff | D0 D1] @ [q ; L ; i w L] as one batched product
         if Z is None:  # one buffer for all chunks, the shared rows written once
             Z = np.empty((min(chunk, len(designs)), 2 * n + 2 * N, nf * T), complex)
