@@ -62,12 +62,11 @@ def test_single_track_and_delay_closed_form():
 
 def test_isotropic_cross_spectrum_between_tracks():
     f = np.linspace(0.5, 10, 20)
-    v, B = 25.0, 1.8
+    v = 25.0
     S = excitation(ISO8608("C"), f, v, FOUR[:2], coherence=Isotropic())
-    gamma = Isotropic()(f / v, 1.6, ISO8608("C"))
+    gamma = Isotropic()(f / v, 1.6, ISO8608("C"))   # FL/FR at y = +-0.8 m: 1.6 m apart
     np.testing.assert_allclose(S.csd("FL", "FR"), gamma * ISO8608("C").temporal(f, v),
                                rtol=1e-12)
-    assert B  # layout uses half-track 0.8 m -> separation 1.6 m
 
 
 def test_delay_sign_matches_a_delayed_signal_through_scipy_csd():

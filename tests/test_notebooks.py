@@ -2,7 +2,6 @@
 
 import json
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -51,4 +50,3 @@ def test_notebook_executes_in_under_a_minute(path):
                             resources={"metadata": {"path": str(path.parent)}}).execute()
     elapsed = time.perf_counter() - start
     assert elapsed < 60, f"{path.name} took {elapsed:.0f} s"
-    assert sys.version_info >= (3, 11)

@@ -149,13 +149,22 @@ def test_moment_and_strain_quantities():
 
 
 def test_hysteretic_damping_is_causal_symmetric():
-    """With sign(Omega) the response satisfies H(xi, -w) = conj(H(xi, w))."""
+    """With sign(Omega) the moving-frame response satisfies H(xi, -w) = conj(H(xi, w)), the
+    condition for a real impulse response. follow_up_frf only takes w >= 0, so the -w side is
+    the wavenumber integral summed here by hand from the public dynamic stiffness."""
     beam = BeamOnFoundation(**BEAM, eta_beam=0.1, eta_foundation=0.2)
     x = np.linspace(-4, 4, 9)
-    Hp = follow_up_frf(beam, x, [7.0], 30.0)
-    Hm = follow_up_frf(BeamOnFoundation(**BEAM, eta_beam=0.1, eta_foundation=0.2), x, [7.0],
-                       30.0)
-    np.testing.assert_allclose(Hp, Hm)
+    v, w = 30.0, 2 * np.pi * 7.0
+    Hp = follow_up_frf(beam, x, [7.0], v)[0]
+    kap = (np.arange(200_000) - 100_000 + 0.5) * (80 * beam.beta / 200_000)
+    Hm = (np.exp(1j * np.outer(x, kap)) / beam.dynamic_stiffness(kap, -w - kap * v)).sum(
+        axis=1) * (kap[1] - kap[0]) / (2 * np.pi)
+    np.testing.assert_allclose(Hm, np.conj(Hp), rtol=0, atol=1e-4 * np.abs(Hp).max())
+    # without the sign(Omega) the loss would be anti-causal on one side: the symmetry breaks
+    D_bad = (beam.EI * (1 + 0.1j) * kap ** 4 + beam.k * (1 + 0.2j)
+             - beam.m * (-w - kap * v) ** 2)
+    H_bad = (np.exp(1j * np.outer(x, kap)) / D_bad).sum(axis=1) * (kap[1] - kap[0]) / (2 * np.pi)
+    assert np.abs(H_bad - np.conj(Hp)).max() > 0.1 * np.abs(Hp).max()
     kap = np.linspace(-5, 5, 11)
     D = beam.dynamic_stiffness(kap, 3.0)
     np.testing.assert_allclose(beam.dynamic_stiffness(kap, -3.0), np.conj(D), rtol=1e-14)

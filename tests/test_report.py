@@ -7,7 +7,6 @@ import shutil
 import subprocess
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 import randvib as rv
@@ -117,4 +116,3 @@ def test_report_renders_in_a_real_browser(default_report_dir, tmp_path):
     total = int(re.search(r'data-images-total="(\d+)"', dom).group(1))
     loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
     assert total >= 6 and loaded == total
-    assert np.isfinite(total)

@@ -97,14 +97,14 @@ def test_warnings_for_coarse_steps_and_spacing():
 
 
 def test_welch_of_simulation_uses_randvib_cross_spectrum_convention():
-    """For the half car on one track, the input cross-spectrum front/rear has phase
-    +w L / v (the front leads), as in the frequency path."""
+    """For the half car on one track, the front/rear cross-spectrum of the tire deflections has
+    the same phase as the frequency path's (the front leads by w L / v)."""
     car = rv.vehicles.half_car()
     sim = simulate(car, ROAD, 20.0, duration=200.0, rng=9, outputs=["tire.F.deflection",
                                                                      "tire.R.deflection"])
     spec = sim.welch(nperseg=4096)
     f = spec.f
-    L, v = car.parameters["a"] + car.parameters["b"], 20.0
+    v = 20.0
     res = rv.analyze(car, ROAD, v, f[(f > 0.5) & (f < 5)],
                      outputs=["tire.F.deflection", "tire.R.deflection"])
     sel = (f > 0.5) & (f < 5)
@@ -112,4 +112,3 @@ def test_welch_of_simulation_uses_randvib_cross_spectrum_convention():
     want = res.spectrum.csd("tire.F.deflection", "tire.R.deflection")
     phase_err = np.angle(got * np.conj(want))
     assert np.median(np.abs(phase_err)) < 0.2
-    assert L > 0

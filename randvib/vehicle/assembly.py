@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import check_finite_array, check_nonnegative, check_positive
+from .._validate import check_nonnegative, check_positive
 from .model import OutputMap, VehicleModel, Wheel
 
 __all__ = ["Assembly", "RigidBody"]
@@ -260,9 +260,3 @@ class Assembly:
             description=description, static_displacement=q_s,
         )
 
-
-def _as_matrix(name: str, value, shape) -> np.ndarray:
-    arr = check_finite_array(name, value, ndim=2)
-    if arr.shape != shape:
-        raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
-    return arr
