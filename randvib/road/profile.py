@@ -135,6 +135,24 @@ def _factor(G: np.ndarray) -> np.ndarray:
     return V * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]
 
 
+def spectral_coefficients(road: RoadPSD, n, dn: float, tracks, coherence, rng, *,
+                          gaussian: bool = True) -> np.ndarray:
+    """Complex harmonic coefficients ``Z`` (nk, T) of ``T`` coherent tracks at ``n``.
+
+    ``E[Z Z^H] = 2 dn Gamma(n) Gd(n)`` so that ``Re sum_k Z_k e^{i 2 pi n_k x}`` has the
+    one-sided PSD ``Gd`` on every track and the coherence ``Gamma`` between them.
+    ``gaussian=True``: complex Gaussian coefficients (random amplitudes); ``False``: the
+    deterministic amplitudes with independent uniform phases of the spectral representation.
+    """
+    L = _factor(_track_matrix(road, n, tracks, coherence))           # (nk, T, T)
+    shape = (np.size(n), len(tracks))
+    if gaussian:
+        e = (rng.normal(size=shape) + 1j * rng.normal(size=shape)) / np.sqrt(2.0)
+    else:
+        e = np.exp(1j * rng.uniform(0.0, _TWO_PI, shape))
+    return np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, e)
+
+
 def synthesize(road: RoadPSD, length: float, dx: float, rng=None, *, method: str = "ifft",
                tracks: Sequence[float] | None = None, coherence: Coherence | None = None,
                n_min: float | None = None, n_max: float | None = None,
@@ -206,16 +224,8 @@ def synthesize(road: RoadPSD, length: float, dx: float, rng=None, *, method: str
         edges = np.linspace(lo, hi, n_harmonics + 1)
         dn = edges[1] - edges[0]
         nk = edges[:-1] + rng.uniform(0.0, 1.0, n_harmonics) * dn
-        G = _track_matrix(road, nk, tracks, coherence)            # (nk, T, T)
-        if method == "harmonic":
-            L = _factor(G)                                          # (nk, T, T)
-            phi = rng.uniform(0.0, _TWO_PI, (n_harmonics, len(tracks)))
-            Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, np.exp(1j * phi))
-        else:
-            L = _factor(G)
-            e = (rng.normal(size=(n_harmonics, len(tracks)))
-                 + 1j * rng.normal(size=(n_harmonics, len(tracks)))) / np.sqrt(2.0)
-            Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, e)
+        Z = spectral_coefficients(road, nk, dn, tracks, coherence, rng,
+                                  gaussian=method == "gaussian")
         heights = _harmonic_sum(x, nk, Z)
     prof = Profile(x, heights, tracks, (float(lo), float(hi)), method,
                    {"road": repr(road), "coherence": repr(coherence)})
@@ -256,11 +266,7 @@ def _ifft(road, nx, dx, tracks, coherence, rng, lo, hi):
     T = len(tracks)
     coef = np.zeros((T, n.size), complex)
     if np.any(band):
-        G = _track_matrix(road, n[band], tracks, coherence)
-        L = _factor(G)
-        e = (rng.normal(size=(band.sum(), T)) + 1j * rng.normal(size=(band.sum(), T))) / np.sqrt(2)
-        Z = np.sqrt(2.0 * dn) * np.einsum("kjm,km->kj", L, e)     # (nk, T)
-        coef[:, band] = Z.T
+        coef[:, band] = spectral_coefficients(road, n[band], dn, tracks, coherence, rng).T
     # xi = Re sum_k Z_k e^{i 2 pi n_k x}: irfft(c) = (1/N) sum ... -> scale by N/2 for k>0
     heights = np.fft.irfft(coef * (nfft / 2.0), n=nfft, axis=1)[:, :nx]
     return heights

@@ -236,7 +236,7 @@ def _roughness(vehicle, road, profile, coherence, v, dt, nt, rng):
     if profile is None:
         nyq = 0.5 / (v * dt)
         hi = min(road.n_max or nyq, nyq)
-        xi, slope, _, _ = _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng,
+        xi, slope, _ = _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng,
                                                 road.n_min or 0.0, hi)
     else:
         if not isinstance(profile, Profile):

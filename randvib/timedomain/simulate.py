@@ -24,8 +24,8 @@ from scipy import signal, stats
 from .._validate import check_positive, check_speed
 from ..analysis import analyze
 from ..road.coherence import Coherence, FullyCorrelated
-from ..road.excitation import _tracks, excitation, track_coherence_matrix
-from ..road.profile import Profile, _factor
+from ..road.excitation import _tracks
+from ..road.profile import Profile, spectral_coefficients
 from ..road.psd import RoadPSD
 from ..spectra import Spectrum
 from ..vehicle.model import VehicleModel
@@ -171,11 +171,7 @@ def _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng, n_lo, n_hi):
     track_y, track_of = _tracks(wheels, 1e-6)
     T = len(track_y)
     nb = int(band.sum())
-    gd = road(n[band])
-    gam = track_coherence_matrix(n[band], track_y, coherence, road)
-    L = _factor(gam * gd[:, None, None])
-    e = (rng.normal(size=(nb, T)) + 1j * rng.normal(size=(nb, T))) / np.sqrt(2.0)
-    Z = np.sqrt(2.0 * n[1]) * np.einsum("kjm,km->kj", L, e)            # (nb, T)
+    Z = spectral_coefficients(road, n[band], n[1], track_y, coherence, rng)   # (nb, T)
     heights = np.empty((nt, len(wheels)))
     slopes = np.empty((nt, len(wheels)))
     nb_idx = np.flatnonzero(band)
@@ -192,7 +188,7 @@ def _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng, n_lo, n_hi):
         track_heights[t_i] = np.fft.irfft(coef * (nfft / 2.0), n=nfft)[:nt]
     profile = Profile(np.arange(nt) * dx + x.min(), track_heights, tuple(track_y),
                       (float(lo), float(n[nb_idx].max()) if nb else float(n_hi)), "ifft")
-    return heights, slopes, profile, (float(lo), float(n[nb_idx].max()) if nb else n_hi)
+    return heights, slopes, profile
 
 
 def _inputs_from_profile(profile: Profile, vehicle, v, t):
@@ -291,8 +287,9 @@ def simulate(vehicle: VehicleModel, road: RoadPSD | None = None, speed: float = 
         nyq = 0.5 / (v * dt)
         hi = min(n_max if n_max is not None else (road.n_max or nyq), nyq)
         lo = n_min if n_min is not None else (road.n_min or 0.0)
-        xi, slope, prof, band = _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng,
-                                                      lo, hi)
+        xi, slope, prof = _synthesize_at_wheels(road, vehicle, v, nt, dt, coherence, rng, lo,
+                                                hi)
+        band = prof.n_band
     else:
         if not isinstance(profile, Profile):
             raise TypeError(f"profile: must be a randvib Profile, got {type(profile).__name__}")
@@ -418,9 +415,8 @@ def crosscheck(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0,
     fa = fd.f
     table, psd = [], {}
     sel = (est.f >= fa[0]) & (est.f <= fa[-1])
-    H = vehicle.frf(est.f[sel], outputs)
-    S_in = excitation(band_road, est.f[sel], v, vehicle.wheel_positions, coherence=coherence)
-    exact = Spectrum.from_frf(est.f[sel], H.H, S_in.data, H.outputs, H.units)
+    exact = analyze(vehicle, band_road, v, est.f[sel], coherence=coherence, outputs=outputs,
+                    check_grid=False).spectrum
     for name in outputs:
         rms_fd = fd.spectrum.rms(name, warn=False)
         rms_td = sim.std(name)
