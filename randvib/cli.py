@@ -48,10 +48,7 @@ def _cmd_report(args) -> int:
 
 
 def _cmd_sweep(args) -> int:
-    import os
-    import shutil
-    import tempfile
-
+    from ._atomic import atomic_directory
     from .sweep import sweep
 
     spec = load_spec(args.spec)
@@ -72,9 +69,7 @@ def _cmd_sweep(args) -> int:
         if executor is not None:
             executor.shutdown()
     out = Path(args.output).resolve()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
-    try:
+    with atomic_directory(out, "sweep.json") as tmp:
         res.to_csv(tmp / "sweep.csv")
         res.to_json(tmp / "sweep.json")
         if len(res.parameters) <= 2:
@@ -88,12 +83,6 @@ def _cmd_sweep(args) -> int:
                 res.plot(index, ax=ax)
                 fig.savefig(tmp / f"{index.replace('.', '_')}.png", dpi=90)
                 plt.close(fig)
-        if out.exists():
-            shutil.rmtree(out)
-        os.replace(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     print(f"{len(res.rows)} designs on {label} at {3.6 * sw['speed']:.0f} km/h -> {out}")
     best = {i: min(res.rows, key=lambda r, i=i: r[i]) for i in res.indices}
     for i, r in best.items():

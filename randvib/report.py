@@ -15,9 +15,6 @@ import datetime as _dt
 import html
 import io
 import json
-import os
-import shutil
-import tempfile
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
+from ._atomic import atomic_directory
 from .analysis import analyze
 from .ride import COMFORT_SCALE, RideIndices
 from .specs import Spec
@@ -361,16 +359,7 @@ def _csv_rows(report: Report):
 def write_report(spec: Spec, out_dir, *, report: Report | None = None) -> Path:
     """Write ``report.html``, ``results.json``, ``ride_indices.csv`` and ``modes.csv`` into
     ``out_dir`` atomically (nothing is left behind on error); returns the directory."""
-    out = Path(out_dir).resolve()
-    if out.exists() and not (out / "results.json").exists() and any(out.iterdir()):
-        raise FileExistsError(f"-o: {out} exists and is not a randvib report; choose another "
-                              "directory")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o777 & ~umask)
+    with atomic_directory(out_dir, "results.json") as tmp:
         report = report or build_report(spec)
         (tmp / "report.html").write_text(render_html(report), encoding="utf-8")
         (tmp / "results.json").write_text(json.dumps(_jsonable(report.results()), indent=1),
@@ -386,15 +375,5 @@ def write_report(spec: Spec, out_dir, *, report: Report | None = None) -> Path:
                                                "dominant"])
             w.writeheader()
             w.writerows(report.modes)
-        if out.exists():
-            backup = out.with_name(f".{out.name}.old-{os.getpid()}")
-            os.replace(out, backup)
-            os.replace(tmp, out)
-            shutil.rmtree(backup, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out
+    return Path(out_dir).resolve()
 

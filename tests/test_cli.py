@@ -88,6 +88,12 @@ def test_sweep_command(tmp_path, capsys):
     spec.write_text(GOOD)
     assert main(["sweep", str(spec), "-o", str(tmp_path / "sw2")]) == 2
     assert not (tmp_path / "sw2").exists()
+    # a directory that is not a randvib output is never replaced
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("keep")
+    spec.write_text(GOOD + "\n[sweep]\nindices = ['dlc.W']\n[sweep.parameters]\ncs = [5e3]\n")
+    assert main(["sweep", str(spec), "-o", str(tmp_path / "mine")]) == 2
+    assert (tmp_path / "mine" / "notes.txt").read_text() == "keep"
 
 
 def test_models_lists_every_model(capsys):

@@ -76,7 +76,7 @@ def test_refuses_to_overwrite_a_foreign_directory(tmp_path):
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "thesis.tex").write_text("precious")
     spec = parse_spec(DEFAULT_SPEC)
-    with pytest.raises(FileExistsError, match="not a randvib report"):
+    with pytest.raises(FileExistsError, match="not a randvib output"):
         write_report(spec, tmp_path / "mine", report=build_report(spec, figures=False))
     assert (tmp_path / "mine" / "thesis.tex").read_text() == "precious"
 
