@@ -343,25 +343,27 @@ class Spectrum:
         """
         if label is None:
             return {s: self.variance(s, warn=warn) for s in self._labels}
-        g = self.psd(label)
-        var = float(np.trapezoid(g, self._f))
+        var = float(np.trapezoid(self.psd(label), self._f))
         # (an analytically vanishing output, RMS < 1e-12 in SI units, is round-off: no check)
         if warn and var > 1e-24:
             tail, up, low = self._tail_estimate(label)
             if tail > 0.01:
-                grid = f"{self._f[0]:.3g}–{self._f[-1]:.3g} Hz"
-                if tail >= 1.0:
-                    which = "above" if not (up < -1.0) else "below"
-                    slope = up if which == "above" else low
-                    msg = (f"{label}: its PSD does not integrate {which} the grid {grid} "
-                           f"(log-log slope {slope:.2f} there), so the variance depends on where "
-                           "the grid ends; widen the grid or, for a road input, band-limit the "
-                           "road (n_min/n_max)")
-                else:
-                    msg = (f"{label}: the frequency grid {grid} leaves about "
-                           f"{100 * tail:.1f} % of its variance outside; widen the grid")
-                warnings.warn(msg, VarianceTruncationWarning, stacklevel=3)
+                self._warn_truncation(label, tail, up, low)
         return var
+
+    def _warn_truncation(self, label: str, tail: float, up: float, low: float) -> None:
+        grid = f"{self._f[0]:.3g}–{self._f[-1]:.3g} Hz"
+        if tail >= 1.0:
+            which = "above" if not (up < -1.0) else "below"
+            slope = up if which == "above" else low
+            msg = (f"{label}: its PSD does not integrate {which} the grid {grid} "
+                   f"(log-log slope {slope:.2f} there), so the variance depends on where "
+                   "the grid ends; widen the grid or, for a road input, band-limit the "
+                   "road (n_min/n_max)")
+        else:
+            msg = (f"{label}: the frequency grid {grid} leaves about "
+                   f"{100 * tail:.1f} % of its variance outside; widen the grid")
+        warnings.warn(msg, VarianceTruncationWarning, stacklevel=4)
 
     def variances(self, labels, *, warn: bool = True) -> dict[str, float]:
         """Variances of several signals at once (same checks as :meth:`variance`)."""
@@ -370,47 +372,15 @@ class Spectrum:
         return self._variances_from(G, labels, warn)
 
     def _variances_from(self, G, labels, warn) -> dict[str, float]:
-        f = self._f
-        var = np.trapezoid(G, f, axis=0)
+        var = np.trapezoid(G, self._f, axis=0)
         out = {s: float(v) for s, v in zip(labels, var, strict=True)}
-        if not warn:
-            return out
-        check = [k for k, v in enumerate(var) if v > 1e-24]
-        if not check:
-            return out
-        Gc = np.maximum(G[:, check], 0.0)
-        tails = np.zeros(len(check))
-        slopes = np.full((2, len(check)), np.nan)
-        ends = [True] + ([False] if f[0] > 0 else [])
-        points = self._tail_points()
-        for upper in ends:
-            sel, ok, lx, lxc, sxx = points[0 if upper else 1]
-            if not ok:
-                continue
-            gg = Gc[sel]
-            good = np.all(gg > 0, axis=0)
-            with np.errstate(divide="ignore"):
-                ly = np.log(np.where(gg > 0, gg, 1.0))
-            my = ly.mean(axis=0)
-            slope = lxc @ (ly - my) / sxx
-            icpt = my - slope * (lx[0] - lxc[0])
-            resid = np.std(ly - (icpt + np.outer(lx, slope)), axis=0)
-            good &= resid <= 1.5
-            edge_f = f[-1] if upper else f[0]
-            edge_g = np.exp(icpt + slope * np.log(edge_f))
-            with np.errstate(divide="ignore", invalid="ignore"):
-                if upper:
-                    t = np.where(slope < -1.0, edge_g * edge_f / (-slope - 1.0), np.inf)
-                else:
-                    t = np.where(slope > -1.0, edge_g * edge_f / (slope + 1.0), np.inf)
-            tails += np.where(good, t, 0.0)
-            slopes[0 if upper else 1] = np.where(good, slope, np.nan)
-        frac = np.minimum(tails / var[check], 1.0)
-        frac[~np.isfinite(frac)] = 1.0
-        for c, k in enumerate(check):
-            if frac[c] > 0.01:
-                # re-run the scalar check for its message (rare: only when warning)
-                self.variance(labels[k], warn=True)
+        check = np.flatnonzero(var > 1e-24) if warn else []
+        if len(check):
+            frac, up, low = self._tails(np.maximum(G[:, check], 0.0), var[check])
+            for c, k in enumerate(check):
+                if frac[c] > 0.01:
+                    self._warn_truncation(labels[k], float(frac[c]), float(up[c]),
+                                          float(low[c]))
         return out
 
     def rms(self, label: str | None = None, *, warn: bool = True):
@@ -434,7 +404,7 @@ class Spectrum:
 
     def _tail_points(self):
         """Index sets of the grid's two ends used by the tail fits (cached)."""
-        cached = self.__dict__.get("_tails")
+        cached = self.__dict__.get("_tail_pts")
         if cached is None:
             f = self._f
             up = np.flatnonzero(f >= f[-1] / 1.5)
@@ -450,7 +420,7 @@ class Spectrum:
                 lx = np.log(ff) if ok else None
                 lxc = lx - lx.mean() if ok else None
                 ends.append((sel, ok, lx, lxc, float((lxc ** 2).sum()) if ok else 0.0))
-            cached = self.__dict__["_tails"] = tuple(ends)
+            cached = self.__dict__["_tail_pts"] = tuple(ends)
         return cached
 
     def psd_all(self) -> np.ndarray:
@@ -465,32 +435,43 @@ class Spectrum:
         return np.stack([self.psd(lab) for lab in self._labels], axis=1)
 
     def _tail_estimate(self, label: str) -> tuple[float, float, float]:
-        """(fraction outside, fitted upper slope, fitted lower slope)."""
-        f, g = self._f, np.maximum(self.psd(label), 0.0)
-        total = float(np.trapezoid(g, f))
-        slopes = [np.nan, np.nan]
-        if total <= 0:
-            return 0.0, *slopes
-        tails = 0.0
+        """(fraction outside, fitted upper slope, fitted lower slope) of one signal."""
+        g = np.maximum(self.psd(label), 0.0)[:, None]
+        frac, up, low = self._tails(g, np.trapezoid(g, self._f, axis=0))
+        return float(frac[0]), float(up[0]), float(low[0])
+
+    def _tails(self, G: np.ndarray, total: np.ndarray):
+        """Vectorised power-law tail fits of the columns of ``G`` (nf, k) with variances
+        ``total`` (k,): (fraction outside (k,), upper slopes (k,), lower slopes (k,))."""
+        f = self._f
+        k = G.shape[1]
+        tails = np.zeros(k)
+        slopes = np.full((2, k), np.nan)
         ends = [True] + ([False] if f[0] > 0 else [])
         points = self._tail_points()
         for upper in ends:
             sel, ok, lx, lxc, sxx = points[0 if upper else 1]
-            gg = g[sel]
-            if not ok or np.any(gg <= 0):
+            if not ok:
                 continue
-            ly = np.log(gg)
-            my = ly.mean()
-            slope = float(lxc @ (ly - my) / sxx)
+            gg = G[sel]
+            good = np.all(gg > 0, axis=0)
+            ly = np.log(np.where(gg > 0, gg, 1.0))
+            my = ly.mean(axis=0)
+            slope = lxc @ (ly - my) / sxx
             icpt = my - slope * (lx[0] - lxc[0])
-            if np.std(ly - (icpt + slope * lx)) > 1.5:
-                continue  # no trend (e.g. round-off of an analytically vanishing PSD)
+            # no trend (e.g. round-off of an analytically vanishing PSD): no estimate
+            good &= np.std(ly - (icpt + np.outer(lx, slope)), axis=0) <= 1.5
             edge_f = f[-1] if upper else f[0]
-            edge_g = float(np.exp(icpt + slope * np.log(edge_f)))
-            slopes[0 if upper else 1] = slope
-            if upper:
-                tails += edge_g * edge_f / (-slope - 1.0) if slope < -1.0 else np.inf
-            else:
-                tails += edge_g * edge_f / (slope + 1.0) if slope > -1.0 else np.inf
-        frac = float(min(tails / total, 1.0)) if np.isfinite(tails) else 1.0
-        return frac, *slopes
+            edge_g = np.exp(icpt + slope * np.log(edge_f))
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                if upper:
+                    t = np.where(slope < -1.0, edge_g * edge_f / (-slope - 1.0), np.inf)
+                else:
+                    t = np.where(slope > -1.0, edge_g * edge_f / (slope + 1.0), np.inf)
+            tails += np.where(good, t, 0.0)
+            slopes[0 if upper else 1] = np.where(good, slope, np.nan)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac = np.where(total > 0, np.minimum(tails / np.where(total > 0, total, 1.0), 1.0),
+                            0.0)
+        frac[~np.isfinite(frac)] = 1.0
+        return frac, slopes[0], slopes[1]
