@@ -1,90 +1,149 @@
 """Batched ride indices for many designs at once (the fast path of :func:`randvib.sweep`).
 
 For a sweep whose parameters enter the model matrices affinely (stiffnesses, dampings, masses
-and inertias of the library models do; this is verified numerically, including a joint
-check on the last design), the matrices of every design are ``X0 + sum_i (p_i - p_i0) X_i``
-— no model is rebuilt. The designs of a chunk are then evaluated together:
+and inertias of the library models do; :func:`affine_plan` verifies it numerically, per
+parameter and jointly on the last and a middle design), the matrices of every design are
+``X0 + sum_i (p_i - p_i0) X_i`` — no model is rebuilt. Designs are then evaluated in chunks
+along a leading array axis:
 
-* one batched eigen-decomposition of the state matrices ``A = [[0, I], [-M^-1 K, -M^-1 C]]``;
-* the pole–residue FRF with the road factor ``G_in = L L^H`` folded in,
-  ``q_r = (P_r + i w R_r) L / (i w - lam_r)``, and the outputs
-  ``Y = C_eff q + (D0 + i w D1 + (i w)² D2) L`` (the identities ``i w q = lam q + u`` turn the
-  velocity and acceleration maps into modal and feed-through terms);
-* PSDs ``sum_t |Y_t|²``, trapezoidal variances, ISO 2631 weighting, statics by a batched solve.
+* the real block-diagonal modal form of every design of the chunk
+  (:mod:`randvib.vehicle.realmodal`: one batched eigen-decomposition, real coefficients);
+* the outputs ``Y = H_y L`` over all frequencies with the road factor ``G_in = L L^H`` and
+  the square roots of the trapezoid weights folded into ``L``, so that every variance is a
+  plain sum of squares;
+* ISO 2631 weighting of the seat channel, statics by one batched solve, and every requested
+  index as an array over the chunk (no per-design Python objects).
 
-Everything else (different wheel positions, non-affine parameters, ill-conditioned modes,
-indices this path does not know) falls back to the per-design reference path, which the
-tests compare with this one to rtol 1e-9.
+Anything else (wheels that move with a parameter, non-affine parameters, modes that do not
+pair into well-conditioned real blocks, indices this path does not know) is left to the
+per-design reference path, which the tests compare with this one to rtol 1e-9.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
 import numpy as np
 
-from .ride import RideIndices, comfort_reaction, damage_factor, liftoff_probability, weighting
+from .ride import damage_factor, liftoff_probability, weighting
 from .road.excitation import excitation
+from .spectra import Spectrum
 from .vehicle.assembly import G_ACCEL
+from .vehicle.realmodal import ResponseEvaluator, real_modal_maps
 
-__all__ = ["batched_ride_indices"]
+__all__ = ["AffinePlan", "affine_plan", "batched_indices"]
 
 _TWO_PI = 2.0 * np.pi
+_SCALARS = {"body_accel_rms": "body.accel", "pitch_accel_rms": "body.pitch_accel",
+            "roll_accel_rms": "body.roll_accel", "seat_accel_rms": "seat.accel"}
+_PER_WHEEL = ("tire_force_rms", "static_load", "dlc", "liftoff_probability", "damage_factor")
+_MATRICES = ("M", "C", "K", "Kf", "Cf")
+_OUTPUT_MAPS = ("Dq", "Dv", "Da", "Ex", "Ev")
 
 
-def _flat(model, out_idx):
+@dataclass(frozen=True)
+class AffinePlan:
+    """Model matrices of a family of designs as ``X0 + dP @ S``.
+
+    Attributes
+    ----------
+    names : list of str
+        Swept parameters (factory keyword arguments).
+    origin : ndarray, (P,)
+        Their values at the reference design.
+    X0 : ndarray
+        ``M, C, K, Kf, Cf`` and the output maps ``Dq, Dv, Da, Ex, Ev`` of the selected
+        outputs at the reference design, flattened and concatenated (SI units).
+    S : ndarray, (P, X0.size)
+        Derivatives of ``X0`` with respect to each parameter.
+    outputs : list of str
+        The outputs the requested indices need.
+    vehicle, dofs, wheel_names, wheel_positions
+        Of the reference model (common to every design).
+    """
+
+    names: list[str]
+    origin: np.ndarray
+    X0: np.ndarray
+    S: np.ndarray
+    outputs: list[str]
+    vehicle: str
+    dofs: tuple[str, ...]
+    wheel_names: tuple[str, ...]
+    wheel_positions: list
+
+    @property
+    def shapes(self) -> list[tuple[int, int]]:
+        n, N, p = len(self.dofs), len(self.wheel_names), len(self.outputs)
+        return [(n, n)] * 3 + [(n, N)] * 2 + [(p, n)] * 3 + [(p, N)] * 2
+
+    def matrices(self, values: np.ndarray) -> list[np.ndarray]:
+        """``[M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev]``, each with a leading axis over the
+        designs whose parameter values are the rows of ``values`` (B, P)."""
+        X = self.X0[None] + (values - self.origin[None]) @ self.S
+        out, start = [], 0
+        for shape in self.shapes:
+            size = shape[0] * shape[1]
+            out.append(X[:, start:start + size].reshape(len(values), *shape))
+            start += size
+        return out
+
+
+def _flat(model, out_idx) -> np.ndarray:
     o = model.outputs
-    return np.concatenate([model.M.ravel(), model.C.ravel(), model.K.ravel(),
-                           model.Kf.ravel(), model.Cf.ravel()]
-                          + [m[out_idx].ravel() for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev)])
+    return np.concatenate([getattr(model, k).ravel() for k in _MATRICES]
+                          + [getattr(o, k)[out_idx].ravel() for k in _OUTPUT_MAPS])
 
 
-def _needed_outputs(model, indices):
-    labels = set(model.outputs.labels)
-    if "body.accel" not in labels:
-        return None
-    # the weighted acceleration is always computed (RideIndices carries it)
-    need = {"seat.accel" if "seat.accel" in labels else "body.accel"}
+def _needed_outputs(model, indices: Sequence[str]) -> list[str] | None:
+    """The outputs the indices need, in model order; None for an index this path lacks."""
+    labels = model.outputs.labels
+    need = set()
     for name in indices:
         field, _, _key = name.removeprefix("max.").partition(".")
-        if field in ("body_accel_rms", "pitch_accel_rms", "roll_accel_rms", "seat_accel_rms"):
-            lab = {"body_accel_rms": "body.accel", "pitch_accel_rms": "body.pitch_accel",
-                   "roll_accel_rms": "body.roll_accel", "seat_accel_rms": "seat.accel"}[field]
-            if lab not in labels:
-                return None
-            need.add(lab)
+        if field in _SCALARS:
+            need.add(_SCALARS[field])
         elif field == "weighted_accel_rms":
             need.add("seat.accel" if "seat.accel" in labels else "body.accel")
         elif field == "stroke_rms":
             need.update(s for s in labels if s.startswith("stroke"))
-        elif field in ("tire_force_rms", "dlc", "liftoff_probability", "damage_factor",
-                       "static_load"):
+        elif field in _PER_WHEEL:
             need.update(f"tire.{w}.force" for w in model.wheel_names)
-        else:
+        elif field != "speed":
             return None
-    return sorted(need, key=model.outputs.labels.index)
+    if not need <= set(labels):
+        return None
+    return sorted(need, key=labels.index)
 
 
-def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indices,
-                         chunk: int | None = None, excitation_spectrum=None):
-    """Ride indices for ``designs`` (list of parameter dicts); None when the fast path does
-    not apply (then the caller evaluates design by design)."""
-    if f is None or not designs:
+def affine_plan(factory: Callable, base: dict, designs: Sequence[dict],
+                indices: Sequence[str]) -> AffinePlan | None:
+    """The affine plan of ``designs`` (parameter dicts of ``factory``), or None when the
+    parameters do not enter the matrices affinely, move the wheels or change the DOFs, or
+    an index is not available on this path."""
+    if not designs:
         return None
     names = list(designs[0])
     d0 = designs[0]
     m0 = factory(**{**base, **d0})
     outs = _needed_outputs(m0, indices)
-    if not outs:
+    if outs is None:
         return None
-    idx = m0.outputs.index(outs)
+    idx = m0.outputs.index(outs) if outs else []
     X0 = _flat(m0, idx)
     pos0 = m0.wheel_positions
+
+    def same_layout(m) -> bool:
+        return m.wheel_positions == pos0 and m.dofs == m0.dofs
+
     slopes = []
     for p in names:
         v0 = d0[p]
         v1, v2 = (1.5 * v0, 2.0 * v0) if v0 != 0 else (1.0, 2.0)
         m1 = factory(**{**base, **d0, p: v1})
         m2 = factory(**{**base, **d0, p: v2})
-        if m1.wheel_positions != pos0 or m2.wheel_positions != pos0 or m1.dofs != m0.dofs:
+        if not (same_layout(m1) and same_layout(m2)):
             return None
         X1, X2 = _flat(m1, idx), _flat(m2, idx)
         s = (X1 - X0) / (v1 - v0)
@@ -92,137 +151,116 @@ def batched_ride_indices(factory, base, designs, road, speed, coherence, f, indi
         if np.abs(X0 + s * (v2 - v0) - X2).max() > 1e-11 * scale:
             return None
         slopes.append(s)
-    S = np.array(slopes)                                         # (P, len)
-    last = designs[-1]
-    m_last = factory(**{**base, **last})
-    dp_last = np.array([last[p] - d0[p] for p in names])
-    pred = X0 + dp_last @ S
-    if m_last.wheel_positions != pos0 or \
-            np.abs(pred - _flat(m_last, idx)).max() > 1e-10 * max(np.abs(pred).max(), 1.0):
-        return None
+    origin = np.array([d0[p] for p in names], dtype=float)
+    plan = AffinePlan(names, origin, X0, np.array(slopes), outs, m0.name, m0.dofs,
+                      m0.wheel_names, pos0)
+    for d in {id(x): x for x in (designs[len(designs) // 2], designs[-1])}.values():
+        m = factory(**{**base, **d})
+        pred = plan.X0 + (np.array([d[p] for p in names]) - origin) @ plan.S
+        if not same_layout(m) or \
+                np.abs(pred - _flat(m, idx)).max() > 1e-10 * max(np.abs(pred).max(), 1.0):
+            return None
+    return plan
 
-    n, N = m0.n_dof, len(m0.wheels)
-    p_out = len(outs)
-    sizes = [n * n, n * n, n * n, n * N, n * N] + [p_out * n] * 3 + [p_out * N] * 2
-    offs = np.cumsum([0, *sizes])
+
+def _field_arrays(plan: AffinePlan, field: str, rms, aw, P0, speed: float):
+    """One index field over a chunk: an array (B,) or a dict of them (per wheel/corner)."""
+    outs = plan.outputs
+    if field in _SCALARS:
+        return rms[:, outs.index(_SCALARS[field])]
+    if field == "weighted_accel_rms":
+        return aw
+    if field == "speed":
+        return np.full(len(aw), float(speed))
+    if field == "stroke_rms":
+        return {o.split(".", 1)[1] if "." in o else o: rms[:, i]
+                for i, o in enumerate(outs) if o.startswith("stroke")}
+    if field == "static_load":
+        return {w: P0[:, j] for j, w in enumerate(plan.wheel_names)}
+    force = {w: rms[:, outs.index(f"tire.{w}.force")] for w in plan.wheel_names}
+    if field == "tire_force_rms":
+        return force
+    dlc = {w: force[w] / P0[:, j] for j, w in enumerate(plan.wheel_names)}
+    if field == "dlc":
+        return dlc
+    fn = liftoff_probability if field == "liftoff_probability" else damage_factor
+    return {w: np.asarray(fn(d), dtype=float) for w, d in dlc.items()}
+
+
+def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: float, coherence,
+                    f, indices: Sequence[str], *, chunk: int | None = None,
+                    excitation_spectrum: Spectrum | None = None) -> dict[str, np.ndarray] | None:
+    """Ride indices (named as for :func:`randvib.sweep.index_value`) of every design.
+
+    Parameters
+    ----------
+    plan : AffinePlan
+        From :func:`affine_plan` for a family containing ``designs``.
+    designs : sequence of dict
+        Parameter values (the names of ``plan``).
+    road, speed, coherence, f
+        As for :func:`randvib.analyze`; ``f`` [Hz] is required.
+    indices : sequence of str
+        Index names.
+    chunk : int, optional
+        Designs per batched evaluation (default: a working set of about 16 MB).
+    excitation_spectrum : Spectrum, optional
+        The road excitation on ``f`` for the plan's wheels (recomputed if it does not match).
+
+    Returns
+    -------
+    dict of ndarray or None
+        ``{index: values (len(designs),)}``; None if some chunk's modes do not pair into
+        well-conditioned real blocks (evaluate those designs by the reference path).
+    """
     f = np.asarray(f, dtype=float)
     w = _TWO_PI * f
-    iw = 1j * w
+    n, N, p = len(plan.dofs), len(plan.wheel_names), len(plan.outputs)
     S_in = excitation_spectrum
-    if S_in is None or S_in.labels != tuple(m0.wheel_names) or S_in.f.shape != f.shape \
+    if S_in is None or S_in.labels != plan.wheel_names or S_in.f.shape != f.shape \
             or np.any(S_in.f != f):
-        S_in = excitation(road, f, speed, pos0, coherence=coherence)
-    L = S_in._lowrank                                            # (N, nf, T)
-    _, nf, T = L.shape
-    Lmat = L.reshape(N, nf * T)                                  # (N, nf T)
-    iw_rep = np.repeat(iw, T)                                    # matches (nf, T) flattening
-    L2 = np.vstack([Lmat, iw_rep * Lmat])                        # [L; i w L]
-    if chunk is None:  # keep the chunk's working set (~8 MB) in cache
-        chunk = int(max(4, min(64, 8e6 // (16 * (2 * n + 2 * N) * nf * T))))
-    seat = "seat.accel" if "seat.accel" in outs else "body.accel"
-    wk2 = np.abs(weighting("Wk", f)) ** 2
-    # trapezoid weights on f, repeated over (t, re/im) to match the float view of Y
-    wf = np.zeros(nf)
+        S_in = excitation(road, f, speed, plan.wheel_positions, coherence=coherence)
+    # trapezoid weights on f, their square roots folded into L: variances = sums of squares
+    wf = np.zeros(f.size)
     wf[1:] += np.diff(f) / 2
     wf[:-1] += np.diff(f) / 2
-    wtrap = np.repeat(wf, 2 * T)
-    wk2rep = np.repeat(wk2, 2 * T)
-    Fg_template = None
-    Z = None
-    results = []
+    L = np.sqrt(wf) * S_in._lowrank                                    # (N, T, nf)
+    T = L.shape[1]
+    if chunk is None:  # Z and Y of a chunk ~16 MB
+        chunk = int(np.clip(16e6 // (8 * (2 * n + 2 * N + p) * 2 * T * f.size), 4, 64))
+    chunk = max(1, min(chunk, len(designs)))
+    evaluator = ResponseEvaluator(w, L, n, p, chunk)
+    fields = {name.removeprefix("max.").partition(".")[0] for name in indices}
+    weighted = "weighted_accel_rms" in fields
+    if weighted:  # |Wk|² on the float view's (t, f, re/im) order
+        seat = "seat.accel" if "seat.accel" in plan.outputs else "body.accel"
+        j_seat = plan.outputs.index(seat)
+        wk2 = np.tile(np.repeat(np.abs(weighting("Wk", f)) ** 2, 2), T)
+    heave = np.array([d.endswith(".z") for d in plan.dofs], dtype=float)
+    values = np.array([[d[k] for k in plan.names] for d in designs], dtype=float)
+    table = {name: np.empty(len(designs)) for name in indices}
     for start in range(0, len(designs), chunk):
-        block = designs[start:start + chunk]
-        B = len(block)
-        dP = np.array([[d[p] - d0[p] for p in names] for d in block])
-        X = X0[None] + dP @ S                                    # (B, len)
-        M, C, K = (X[:, offs[i]:offs[i + 1]].reshape(B, n, n) for i in range(3))
-        Kf, Cf = (X[:, offs[i]:offs[i + 1]].reshape(B, n, N) for i in (3, 4))
-        Dq, Dv, Da = (X[:, offs[i]:offs[i + 1]].reshape(B, p_out, n) for i in (5, 6, 7))
-        Ex, Ev = (X[:, offs[i]:offs[i + 1]].reshape(B, p_out, N) for i in (8, 9))
-        Minv = np.linalg.inv(M)
-        A = np.zeros((B, 2 * n, 2 * n))
-        A[:, :n, n:] = np.eye(n)
-        A[:, n:, :n] = -Minv @ K
-        A[:, n:, n:] = -Minv @ C
-        lam, V = np.linalg.eig(A)
-        Vinv = np.linalg.inv(V)
-        # condition number of the eigenvectors (Frobenius norms: cheap, an upper bound / n)
-        cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
-        if np.any(cond > 1e8):
+        M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev = plan.matrices(values[start:start + chunk])
+        B = len(M)
+        maps = real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev)
+        if maps is None:
             return None
-        W = Vinv[:, :, n:] @ Minv                                # (B, 2n, n)
-        P, R = W @ Kf, W @ Cf                                    # (B, 2n, N)
-        Vt = V[:, :n, :]
-        Cq, Cv, Ca = Dq @ Vt, Dv @ Vt, Da @ Vt                  # (B, p, 2n)
-        Lam = lam[:, None, :]
-        Ceff = Cq + Cv * Lam + Ca * Lam ** 2
-        CvL = Cv + Ca * Lam
-        D0 = CvL @ P + Ex
-        D1 = CvL @ R + Ca @ P + Ev    # (D2 = Ca R vanishes: top right block of V V^-1 = I)
-        # u = (P + i w R) L as one matrix product with the stacked [L; i w L]
-        u = (np.concatenate([P, R], axis=2).reshape(B * 2 * n, 2 * N) @ L2)
-        u = u.reshape(B, 2 * n, nf, T)
-        # q = u / (i w - lam), the reciprocal 1/(a + i b) formed in real arithmetic
-        a = -lam.real[:, :, None]                                 # constant along f
-        b = lam.imag[:, :, None] - w[None, None, :]               # -(w - Im lam)
-        den = b * b
-        den += a * a
-        np.reciprocal(den, out=den)
-        rec = np.empty((B, 2 * n, nf), complex)
-        np.multiply(a, den, out=rec.real)
-        np.multiply(b, den, out=rec.imag)
-        # Y = [C_eff | D0 D1] @ [q ; L ; i w L] as one batched product
-        if Z is None:  # one buffer for all chunks, the shared rows written once
-            Z = np.empty((min(chunk, len(designs)), 2 * n + 2 * N, nf * T), complex)
-            Z[:, 2 * n:] = L2
-        Zb = Z[:B]
-        # q = u / (i w - lam), written straight into the buffer
-        np.multiply(u, rec[..., None], out=Zb[:, :2 * n].reshape(B, 2 * n, nf, T))
-        Y = np.concatenate([Ceff, D0, D1], axis=2) @ Zb
-        # variances = trapezoid weights . sum_t |Y_t|², as one contraction over (f, t, re/im)
-        Yf = Y.view(np.float64).reshape(B, p_out, nf * 2 * T)
-        var = np.einsum("bpk,bpk,k->bp", Yf, Yf, wtrap)          # (B, p)
-        j_seat = outs.index(seat)
-        Ys = Yf[:, j_seat]
-        aw2 = np.einsum("bk,bk,k->b", Ys, Ys, wtrap * wk2rep)
-        # statics: K q_s = -g m on the heave coordinates (mass on the z dofs)
-        if Fg_template is None:
-            Fg_template = np.array([1.0 if d.endswith(".z") else 0.0 for d in m0.dofs])
-        Fg = -G_ACCEL * np.einsum("bii,i->bi", M, Fg_template)
+        Y = evaluator(maps)                                             # (B, p, 2 T nf)
+        rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
+        aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
+        # statics: K q_s = -g m on the heave coordinates, P0 = -Kf^T q_s
+        Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
         qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
-        P0 = -np.einsum("bnj,bn->bj", Kf, qs)                   # (B, N)
-        aw = np.sqrt(aw2)
-        # every per-design index of the chunk at once, then plain-Python dicts
-        rms_all = np.sqrt(np.maximum(var, 0.0))                         # (B, p)
-        wheels = [wn for wn in m0.wheel_names if f"tire.{wn}.force" in outs]
-        jw = [m0.wheel_names.index(wn) for wn in wheels]
-        force_all = rms_all[:, [outs.index(f"tire.{wn}.force") for wn in wheels]]
-        dlc_all = force_all / P0[:, jw]
-        lift_all = liftoff_probability(dlc_all) if dlc_all.size else dlc_all
-        dmg_all = damage_factor(dlc_all) if dlc_all.size else dlc_all
-        stroke_idx = [(o.split(".", 1)[1] if "." in o else o, i) for i, o in enumerate(outs)
-                      if o.startswith("stroke")]
-        pick = {lab: (outs.index(lab) if lab in outs else None)
-                for lab in ("body.accel", "body.pitch_accel", "body.roll_accel", "seat.accel")}
-        rms_l, aw_l = rms_all.tolist(), aw.tolist()
-        P0_l = P0.tolist()
-        f_l, d_l, li_l, dm_l = (x.tolist() for x in (force_all, dlc_all, lift_all, dmg_all))
-        for b in range(B):
-            r = rms_l[b]
-            results.append(RideIndices(
-                vehicle=m0.name, road=repr(road), speed=float(speed),
-                body_accel_rms=None if pick["body.accel"] is None else r[pick["body.accel"]],
-                pitch_accel_rms=None if pick["body.pitch_accel"] is None
-                else r[pick["body.pitch_accel"]],
-                roll_accel_rms=None if pick["body.roll_accel"] is None
-                else r[pick["body.roll_accel"]],
-                seat_accel_rms=None if pick["seat.accel"] is None else r[pick["seat.accel"]],
-                weighted_accel_rms=aw_l[b], weighted_at=seat.split(".")[0],
-                comfort=comfort_reaction(aw_l[b]),
-                stroke_rms={k: r[i] for k, i in stroke_idx},
-                tire_force_rms=dict(zip(wheels, f_l[b], strict=True)),
-                static_load=dict(zip(m0.wheel_names, P0_l[b], strict=True)),
-                dlc=dict(zip(wheels, d_l[b], strict=True)),
-                liftoff_probability=dict(zip(wheels, li_l[b], strict=True)),
-                damage_factor=dict(zip(wheels, dm_l[b], strict=True))))
-    return results
+        P0 = -np.einsum("bnj,bn->bj", Kf, qs)                           # (B, N)
+        cache: dict[str, object] = {}
+        for name in indices:
+            field, _, key = name.removeprefix("max.").partition(".")
+            if field not in cache:
+                cache[field] = _field_arrays(plan, field, rms, aw, P0, speed)
+            val = cache[field]
+            if name.startswith("max."):
+                val = np.max(np.stack(list(val.values())), axis=0)
+            elif isinstance(val, dict):
+                val = val[key]
+            table[name][start:start + B] = val
+    return table

@@ -229,7 +229,7 @@ class RideIndices:
         aw = float("nan")
         if seat in sp:
             wk2 = _weighting_squared("Wk", np.ascontiguousarray(sp.f, dtype=np.float64).tobytes())
-            aw2 = float(np.trapezoid(wk2 * sp.psd(seat), sp.f))
+            aw2 = float((wk2 * sp.psd(seat)) @ sp._trapezoid_weights())
             if lines is not None and seat in lines.labels:
                 aw2 += lines.weighted_variance(seat, lambda f: weighting("Wk", f))
             aw = float(np.sqrt(aw2))

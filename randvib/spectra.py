@@ -20,6 +20,13 @@ __all__ = ["Spectrum"]
 _TWO_PI = 2.0 * np.pi
 
 
+def _abs2_sum(L: np.ndarray) -> np.ndarray:
+    """``sum_r |L[..., r, f]|²`` of a factor (..., r, nf)."""
+    sq = np.square(L.real)
+    sq += np.square(L.imag)
+    return sq.sum(axis=-2)
+
+
 class Spectrum:
     """One-sided cross-spectral matrix G(f) [unit²/Hz] of ``p`` named signals.
 
@@ -117,11 +124,11 @@ class Spectrum:
         spec = cls(f, None, labels, units)
         H = np.asarray(frf, dtype=complex)
         if isinstance(input_spectrum, Spectrum) and input_spectrum._lowrank is not None:
-            L = input_spectrum._lowrank                                   # (N, nf, r)
-            if H.ndim != 3 or (L.shape[1], L.shape[0]) != (H.shape[0], H.shape[2]):
+            L = input_spectrum._lowrank                                   # (N, r, nf)
+            if H.ndim != 3 or (L.shape[2], L.shape[0]) != (H.shape[0], H.shape[2]):
                 raise ValueError(f"frf: shape {H.shape} does not match the input factor "
                                  f"{L.shape}")
-            spec._lowrank = np.ascontiguousarray(np.einsum("fpj,jfr->pfr", H, L))
+            spec._lowrank = np.ascontiguousarray(np.einsum("fpj,jrf->prf", H, L))
             return spec
         S = np.asarray(input_spectrum.data if isinstance(input_spectrum, Spectrum)
                        else input_spectrum, dtype=complex)
@@ -139,16 +146,19 @@ class Spectrum:
     def from_factor(cls, f, factor, labels, units=None, *, layout: str = "fpr") -> Spectrum:
         """A spectral matrix given by a factor ``G = L L^H``.
 
-        ``factor`` has shape (nf, p, r) (``layout="fpr"``, default) or (p, nf, r)
-        (``layout="pfr"``, the internal storage, taken without a copy when contiguous).
+        ``factor`` has shape (nf, p, r) (``layout="fpr"``, default), (p, nf, r)
+        (``layout="pfr"``) or (p, r, nf) (``layout="prf"``, the internal storage, taken
+        without a copy when contiguous).
         """
         spec = cls(f, None, labels, units)
         L = check_finite_array("factor", factor, ndim=3, dtype=complex)
         if layout == "fpr":
-            L = np.moveaxis(L, 1, 0)
-        elif layout != "pfr":
-            raise ValueError(f"layout: must be 'fpr' or 'pfr', got {layout!r}")
-        if L.shape[:2] != (len(spec._labels), spec._f.size):
+            L = np.transpose(L, (1, 2, 0))
+        elif layout == "pfr":
+            L = np.swapaxes(L, 1, 2)
+        elif layout != "prf":
+            raise ValueError(f"layout: must be 'fpr', 'pfr' or 'prf', got {layout!r}")
+        if (L.shape[0], L.shape[2]) != (len(spec._labels), spec._f.size):
             raise ValueError(f"factor: expected {len(spec._labels)} signals on "
                              f"{spec._f.size} frequencies, got shape {factor.shape}")
         spec._lowrank = np.ascontiguousarray(L)
@@ -156,7 +166,7 @@ class Spectrum:
 
     @classmethod
     def _from_trusted_factor(cls, f, factor, labels, units) -> Spectrum:
-        """Internal: a (p, nf, r) factor computed by randvib itself (no re-validation)."""
+        """Internal: a (p, r, nf) factor computed by randvib itself (no re-validation)."""
         spec = cls.__new__(cls)
         spec._f = f
         spec._labels = tuple(labels)
@@ -211,7 +221,7 @@ class Spectrum:
         if self._data is None:
             if self._lowrank is not None:
                 L = self._lowrank
-                self._data = np.einsum("pfr,qfr->fpq", L, np.conj(L))
+                self._data = np.einsum("prf,qrf->fpq", L, np.conj(L))
             else:
                 H, S = self._factors
                 self._data = np.einsum("fpi,fij,fqj->fpq", H, S, np.conj(H), optimize=True)
@@ -248,7 +258,7 @@ class Spectrum:
             return self._data[:, i, j]
         if self._lowrank is not None:
             L = self._lowrank
-            return np.einsum("fr,fr->f", L[i], np.conj(L[j]))
+            return np.einsum("rf,rf->f", L[i], np.conj(L[j]))
         H, S = self._factors
         return np.einsum("fi,fij,fj->f", H[:, i, :], S, np.conj(H[:, j, :]))
 
@@ -259,8 +269,7 @@ class Spectrum:
         if self._data is None and self._lowrank is not None:
             cache = self.__dict__.setdefault("_psd_cache", {})
             if label not in cache:
-                Li = self._lowrank[self._i(label)].view(np.float64)
-                cache[label] = np.einsum("fr,fr->f", Li, Li)
+                cache[label] = _abs2_sum(self._lowrank[self._i(label)])
             return cache[label]
         return np.maximum(np.real(self.csd(label, label)), 0.0)
 
@@ -279,7 +288,7 @@ class Spectrum:
         idx = [self._i(s) for s in labels]
         units = [self._units[i] for i in idx]
         if self._data is None and self._lowrank is not None:
-            return Spectrum.from_factor(self._f, self._lowrank[idx], labels, units, layout="pfr")
+            return Spectrum.from_factor(self._f, self._lowrank[idx], labels, units, layout="prf")
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f, H[:, idx, :], S, labels, units)
@@ -291,8 +300,8 @@ class Spectrum:
         if keep.sum() < 2:
             raise ValueError(f"band: fewer than two frequencies in [{f_min}, {f_max}] Hz")
         if self._data is None and self._lowrank is not None:
-            return Spectrum.from_factor(self._f[keep], self._lowrank[:, keep], self._labels,
-                                        self._units, layout="pfr")
+            return Spectrum.from_factor(self._f[keep], self._lowrank[:, :, keep], self._labels,
+                                        self._units, layout="prf")
         if self._data is None:
             H, S = self._factors
             return Spectrum.from_frf(self._f[keep], H[keep], S[keep], self._labels, self._units)
@@ -368,15 +377,12 @@ class Spectrum:
     def variances(self, labels, *, warn: bool = True) -> dict[str, float]:
         """Variances of several signals at once (same checks as :meth:`variance`)."""
         labels = list(labels)
-        G = self.psd_all()[:, [self._i(s) for s in labels]]
-        return self._variances_from(G, labels, warn)
-
-    def _variances_from(self, G, labels, warn) -> dict[str, float]:
-        var = np.trapezoid(G, self._f, axis=0)
-        out = {s: float(v) for s, v in zip(labels, var, strict=True)}
+        rows = self.psd_all().T[[self._i(s) for s in labels]]             # (k, nf)
+        var = rows @ self._trapezoid_weights()
+        out = {s: float(v) for s, v in zip(labels, var.tolist(), strict=True)}
         check = np.flatnonzero(var > 1e-24) if warn else []
         if len(check):
-            frac, up, low = self._tails(np.maximum(G[:, check], 0.0), var[check])
+            frac, up, low = self._tails(np.maximum(rows[check].T, 0.0), var[check])
             for c, k in enumerate(check):
                 if frac[c] > 0.01:
                     self._warn_truncation(labels[k], float(frac[c]), float(up[c]),
@@ -423,12 +429,22 @@ class Spectrum:
             cached = self.__dict__["_tail_pts"] = tuple(ends)
         return cached
 
+    def _trapezoid_weights(self) -> np.ndarray:
+        """Weights ``w`` with ``integral g df = w @ g`` by the trapezoidal rule (cached)."""
+        cached = self.__dict__.get("_trap_w")
+        if cached is None:
+            df = np.diff(self._f) / 2.0
+            cached = np.zeros(self._f.size)
+            cached[1:] += df
+            cached[:-1] += df
+            self.__dict__["_trap_w"] = cached
+        return cached
+
     def psd_all(self) -> np.ndarray:
         """Auto-spectra of every signal at once, shape (nf, p) [unit²/Hz] (cached)."""
         cache = self.__dict__.setdefault("_psd_cache", {})
         if self._data is None and self._lowrank is not None:
-            V = self._lowrank.view(np.float64)                            # (p, nf, 2r)
-            G = np.einsum("pfr,pfr->pf", V, V)
+            G = _abs2_sum(self._lowrank)                                  # (p, nf)
             for i, lab in enumerate(self._labels):
                 cache.setdefault(lab, G[i])
             return G.T

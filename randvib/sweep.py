@@ -52,21 +52,24 @@ def index_value(ri: RideIndices, name: str) -> float:
 def _evaluate(task) -> list[dict]:
     """Worker: evaluate a chunk of designs (module level so that it pickles).
 
-    Uses the batched fast path (:mod:`randvib.batched`) when it applies, else the reference
-    per-design path (``method="reference"`` forces the latter).
+    With an affine ``plan`` the chunk is evaluated by the batched fast path
+    (:mod:`randvib.batched`), else (or if its modes do not pair into well-conditioned real
+    blocks, unless ``method="batched"``) design by design by the reference path.
     """
-    factory, base, designs, road, speed, coherence, f, indices, method, s_in = task
-    make = MODELS[factory] if isinstance(factory, str) else factory
-    if method != "reference":
-        from .batched import batched_ride_indices
+    factory, base, designs, road, speed, coherence, f, indices, method, s_in, plan = task
+    if plan is not None:
+        from .batched import batched_indices
 
-        fast = batched_ride_indices(make, base, designs, road, speed, coherence, f, indices,
-                                    excitation_spectrum=s_in)
-        if fast is not None:
-            return [{**params, **{name: index_value(ri, name) for name in indices}}
-                    for params, ri in zip(designs, fast, strict=True)]
+        table = batched_indices(plan, designs, road, speed, coherence, f, indices,
+                                excitation_spectrum=s_in)
+        if table is not None:
+            columns = [table[name].tolist() for name in indices]
+            return [{**params, **dict(zip(indices, vals, strict=True))}
+                    for params, *vals in zip(designs, *columns, strict=True)]
         if method == "batched":
-            raise ValueError("method: the batched path does not apply to this sweep")
+            raise ValueError("method: the batched path does not apply to this sweep "
+                             "(its modes do not form well-conditioned real blocks)")
+    make = MODELS[factory] if isinstance(factory, str) else factory
     rows = []
     for params in designs:
         vehicle = make(**{**base, **params})
@@ -225,7 +228,16 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
                            else 480)
     chunks = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
     s_in = probe_res.excitation
-    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in)
+    plan = None
+    if method != "reference":
+        from .batched import affine_plan
+
+        plan = affine_plan(make, base, designs, indices)
+        if plan is None and method == "batched":
+            raise ValueError("method: the batched path does not apply to this sweep (a "
+                             "parameter enters the matrices non-affinely or moves a wheel, "
+                             "or an index is not available on it)")
+    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in, plan)
              for c in chunks]
     bar = _bar(len(designs), progress)
     rows: list[dict] = []

@@ -132,27 +132,27 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
             )
     x = np.array([w.x for w in pos])
     # e^{i w x_j / v}; a phase common to all wheels cancels in L L^H, so measure x from the
-    # front-most wheel and evaluate the exponential once per distinct offset
+    # front-most wheel and evaluate the exponential once per distinct offset, times sqrt(G)
     offsets, which = np.unique(x - x.max(), return_inverse=True)
-    ph = np.ones((f.size, offsets.size), complex)
+    amp = np.sqrt(G)
+    ph = np.empty((offsets.size, f.size), complex)
     for k, d in enumerate(offsets):
-        if d != 0.0:
-            ang = (_TWO_PI * d / v) * f
-            ph[:, k].real = np.cos(ang)
-            ph[:, k].imag = np.sin(ang)
-    phase = ph[:, which]                                                  # (nf, N)
-    # factor G_in = L L^H with L = sqrt(G) diag(phase) E F, Gamma = F F^H per frequency
+        ang = (_TWO_PI * d / v) * f
+        np.multiply(amp, np.cos(ang), out=ph[k].real)
+        np.multiply(amp, np.sin(ang), out=ph[k].imag)
+    # factor G_in = L L^H with L = sqrt(G) diag(phase) E F, Gamma = F F^H per frequency;
+    # F is built (T, T, nf) and L wheel-major (N, T, nf): the layout Spectrum stores
     if len(track_y) == 1:
-        F = np.ones((f.size, 1, 1), complex)
+        F = np.ones((1, 1, f.size), complex)
     elif len(track_y) == 2:
         # Cholesky of [[1, g], [g*, 1]]: [[1, 0], [g*, sqrt(1 - |g|²)]]
-        F = np.zeros((f.size, 2, 2), complex)
-        F[:, 0, 0] = 1.0
-        F[:, 1, 0] = np.conj(g)
-        F[:, 1, 1] = np.sqrt(np.clip(1.0 - mag ** 2, 0.0, None))
+        F = np.zeros((2, 2, f.size), complex)
+        F[0, 0] = 1.0
+        F[1, 0] = np.conj(g)
+        F[1, 1] = np.sqrt(np.clip(1.0 - mag ** 2, 0.0, None))
     else:
         lam, U = np.linalg.eigh(gam)
-        F = U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :]
-    # build the factor wheel-major, (N, nf, T): the layout Spectrum stores
-    L = (np.sqrt(G)[None, :, None] * phase.T[:, :, None]) * np.moveaxis(F[:, track_of, :], 1, 0)
+        F = np.ascontiguousarray(np.transpose(U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :],
+                                              (1, 2, 0)))
+    L = ph[which][:, None, :] * F[track_of]
     return Spectrum._from_trusted_factor(f, L, [w.name for w in pos], "m")

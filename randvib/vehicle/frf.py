@@ -14,6 +14,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid
 from ..warnings import GridResolutionWarning
+from .realmodal import ResponseEvaluator, real_modal_maps
 
 __all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf"]
 
@@ -58,8 +59,10 @@ def modal_factors(vehicle):
     ``W = (V^-1)[:, n:] M^-1``.
     """
     cache = getattr(vehicle, "_modal_cache", None)
-    if cache is not None:
-        return cache
+    if not isinstance(cache, dict):
+        cache = vehicle._modal_cache = {}
+    if "factors" in cache:
+        return cache["factors"]
     n = vehicle.n_dof
     lam, V = np.linalg.eig(vehicle.state_matrix())
     if np.linalg.cond(V) > 1e8:
@@ -67,7 +70,7 @@ def modal_factors(vehicle):
     else:
         W = np.linalg.inv(V)[:, n:] @ np.linalg.inv(vehicle.M)
         result = (lam, V[:n], W @ vehicle.Kf, W @ vehicle.Cf)
-    vehicle._modal_cache = result
+    cache["factors"] = result
     return result
 
 
@@ -137,57 +140,35 @@ def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto
                tuple(o.units[i] for i in idx))
 
 
-def output_modal_maps(vehicle, outputs: Sequence[str] | None = None):
-    """Modal output maps ``(lam, P, R, C_eff, D0, D1, D2)`` so that for every frequency
-
-    ``H_y(w) = C_eff diag(1/(i w - lam)) (P + i w R) + D0 + i w D1 + (i w)² D2``
-
-    (from ``i w q = lam q + u`` applied to the velocity and acceleration maps); None when the
-    modal form is ill-conditioned."""
-    fac = modal_factors(vehicle)
-    if fac is None:
-        return None
-    lam, Vt, P, R = fac
+def real_modal_maps_of(vehicle, outputs: Sequence[str] | None = None):
+    """The real block-diagonal modal form (:mod:`randvib.vehicle.realmodal`) of the named
+    outputs of ``vehicle`` (cached on the model), or None when it is ill-conditioned."""
+    cache = getattr(vehicle, "_modal_cache", None)
+    if not isinstance(cache, dict):
+        cache = vehicle._modal_cache = {}
     o = vehicle.outputs
-    idx = o.index(outputs)
-    Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
-    Cq, Cv, Ca = Dq @ Vt, Dv @ Vt, Da @ Vt
-    Ceff = Cq + Cv * lam + Ca * lam ** 2
-    CvL = Cv + Ca * lam
-    return lam, P, R, Ceff, CvL @ P + Ex, CvL @ R + Ca @ P + Ev, Ca @ R, idx
+    idx = tuple(o.index(outputs))
+    if idx not in cache:
+        mats = [vehicle.M, vehicle.C, vehicle.K, vehicle.Kf, vehicle.Cf]
+        mats += [m[list(idx)] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev)]
+        cache[idx] = real_modal_maps(*(m[None] for m in mats))
+    return cache[idx]
 
 
 def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray | None:
-    """``Y = H_y L`` (p, nf, T) for an input factor ``L`` (N, nf, T) without forming H.
+    """``Y = H_y L`` (p, T, nf) for an input factor ``L`` (N, T, nf) without forming H.
 
-    ``u = (P + i w R) L`` and ``Y = [C_eff | D0 D1] [u/(i w - lam); L; i w L]``, evaluated as
-    two matrix products over all frequencies (``D2 = Ca R`` vanishes identically: the top
-    right block of ``V V^-1 = I``). None if not applicable."""
-    maps = output_modal_maps(vehicle, outputs)
+    Evaluated in the real modal form (two real-times-complex matrix products over all
+    frequencies, :class:`~randvib.vehicle.realmodal.ResponseEvaluator`); None when that
+    form is ill-conditioned (then use :func:`frf`)."""
+    maps = real_modal_maps_of(vehicle, outputs)
     if maps is None:
         return None
-    lam, P, R, Ceff, D0, D1, _d2, _ = maps  # D2 = Ca R vanishes identically
     f = np.asarray(f, dtype=float)
-    w = _TWO_PI * f
-    N, nf, T = input_factor.shape
-    iw = np.repeat(1j * w, T)
-    # Z = [q ; L ; i w L] in one buffer, (2n + 2N, nf T)
-    m = P.shape[0]
-    Z = np.empty((m + 2 * N, nf * T), complex)
-    Lm = Z[m:m + N]
-    Lm[:] = input_factor.reshape(N, nf * T)
-    np.multiply(Lm, iw, out=Z[m + N:m + 2 * N])
-    np.matmul(np.concatenate([P, R], axis=1), Z[m:], out=Z[:m])           # u
-    a = -lam.real[:, None]
-    b = w[None, :] - lam.imag[:, None]
-    den = a * a + b * b
-    rec = np.empty(den.shape, complex)
-    np.divide(np.broadcast_to(a, den.shape), den, out=rec.real)
-    np.divide(-b, den, out=rec.imag)
-    q = Z[:m].reshape(m, nf, T)
-    q *= rec[:, :, None]                                                    # q = u/(iw-lam)
-    Y = np.concatenate([Ceff, D0, D1], axis=1) @ Z                         # (p, nf T)
-    return Y.reshape(-1, nf, T)
+    _, T, nf = input_factor.shape
+    p = maps.G.shape[1]
+    evaluate = ResponseEvaluator(_TWO_PI * f, input_factor, vehicle.n_dof, p)
+    return evaluate(maps)[0].view(complex).reshape(p, T, nf)
 
 
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:

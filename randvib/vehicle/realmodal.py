@@ -1,0 +1,203 @@
+"""Real block-diagonal modal form of output FRFs, batched over designs (a leading axis).
+
+The state matrix ``A = [[0, I], [-M^-1 K, -M^-1 C]]`` of a real model has its eigenvalues in
+complex-conjugate pairs and an even number of real ones. Taking, for each pair, the real and
+imaginary parts of one eigenvector (and, for two real eigenvalues, their two real
+eigenvectors) gives a real basis ``V_R`` with ``A V_R = V_R J``, ``J`` block diagonal with
+2x2 blocks ``J_k``. With ``s = i w`` and the road factor ``L`` (N wheels x T columns),
+
+    z_k = (Q0_k + s Q1_k + s² Q2_k) L / det_k(s),      det_k(s) = s² + c1_k s + c0_k,
+    Y   = C_eff z + (D0 + s D1) L,
+
+where ``Q0 = J_adj P``, ``Q1 = P + J_adj R``, ``Q2 = R`` (``P = W Kf``, ``R = W Cf``,
+``W = (V_R^-1)[:, n:] M^-1``, ``J_adj`` the adjugate part of ``(sI - J_k)^-1``),
+``C_eff = Dq V_top + Dv V_bot + Da V_bot J``, ``D0 = Da M^-1 Kf + Ex`` and
+``D1 = Da M^-1 Cf + Ev``. Every coefficient matrix is real, so the two matrix products over
+all frequencies are real-times-complex (half the work of the complex pole–residue form), and
+one complex reciprocal per 2x2 block (not per mode) is formed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["RealModalMaps", "ResponseEvaluator", "real_modal_maps"]
+
+_COND_MAX = 1e8
+
+
+@dataclass(frozen=True)
+class RealModalMaps:
+    """Coefficients of the real modal form for B designs (see the module docstring).
+
+    Attributes
+    ----------
+    Q : ndarray, (B, 2n, 3N)
+        ``[Q0 | Q1 | Q2]``, real.
+    c0, c1 : ndarray, (B, n)
+        Block denominators ``det_k(s) = s² + c1 s + c0`` [1/s², 1/s].
+    G : ndarray, (B, p, 2n + 2N)
+        ``[C_eff | D0 | D1]``, real.
+    """
+
+    Q: np.ndarray
+    c0: np.ndarray
+    c1: np.ndarray
+    G: np.ndarray
+
+
+def _real_basis(lam: np.ndarray, V: np.ndarray):
+    """Pair the eigenvalues into real 2x2 blocks; None if they do not pair up."""
+    B, m = lam.shape
+    lam = lam.astype(complex, copy=False)
+    V = V.astype(complex, copy=False)
+    is_real = lam.imag == 0.0
+    # LAPACK returns conjugate pairs next to each other; a stable sort keeps them so and
+    # collects the real eigenvalues (an even number) at the end
+    order = np.argsort(is_real, axis=1, kind="stable")
+    lam = np.take_along_axis(lam, order, axis=1)
+    V = np.take_along_axis(V, order[:, None, :], axis=2)
+    first, second = lam[:, 0::2], lam[:, 1::2]
+    cplx = first.imag != 0.0
+    if np.any(cplx != (second.imag != 0.0)):
+        return None
+    if np.any(np.abs(second[cplx] - np.conj(first[cplx])) > 1e-12 * np.abs(first[cplx])):
+        return None
+    VR = np.empty((B, m, m))
+    VR[:, :, 0::2] = V[:, :, 0::2].real
+    VR[:, :, 1::2] = np.where(cplx[:, None, :], V[:, :, 0::2].imag, V[:, :, 1::2].real)
+    # J_k = [[a, b], [-b, a]] for lam = a + ib; diag(lam1, lam2) for two real ones
+    J11 = first.real
+    J22 = np.where(cplx, first.real, second.real)
+    J12 = np.where(cplx, first.imag, 0.0)
+    J21 = -J12
+    return VR, J11, J12, J21, J22
+
+
+def _apply_block(J11, J12, J21, J22, X: np.ndarray) -> np.ndarray:
+    """``J X`` for block-diagonal ``J`` and X (B, 2n, k)."""
+    X1, X2 = X[:, 0::2], X[:, 1::2]
+    out = np.empty_like(X)
+    out[:, 0::2] = J11[:, :, None] * X1 + J12[:, :, None] * X2
+    out[:, 1::2] = J21[:, :, None] * X1 + J22[:, :, None] * X2
+    return out
+
+
+def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None:
+    """The real modal form of ``B`` designs; None if the eigenvectors are ill-conditioned.
+
+    Parameters
+    ----------
+    M, C, K : ndarray, (B, n, n)
+        Mass [kg], damping [N s/m] and stiffness [N/m] matrices (or rotational equivalents).
+    Kf, Cf : ndarray, (B, n, N)
+        Road-input stiffness and damping maps (generalised force per metre / per m/s).
+    Dq, Dv, Da : ndarray, (B, p, n)
+        Output maps of displacements, velocities and accelerations.
+    Ex, Ev : ndarray, (B, p, N)
+        Output maps of the road heights and road velocities.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> one = lambda x: np.array([[[x]]])
+    >>> maps = real_modal_maps(one(1.0), one(0.2), one(4.0), one(4.0), one(0.0), one(1.0),
+    ...                        one(0.0), one(0.0), one(0.0), one(0.0))
+    >>> maps.c0.round(12), maps.c1.round(12)       # det(s) = s² + 0.2 s + 4
+    (array([[4.]]), array([[0.2]]))
+    """
+    B, n, _ = M.shape
+    Minv = np.linalg.inv(M)
+    A = np.zeros((B, 2 * n, 2 * n))
+    A[:, :n, n:] = np.eye(n)
+    A[:, n:, :n] = -Minv @ K
+    A[:, n:, n:] = -Minv @ C
+    lam, V = np.linalg.eig(A)
+    basis = _real_basis(lam, V)
+    if basis is None:
+        return None
+    VR, J11, J12, J21, J22 = basis
+    try:
+        VRinv = np.linalg.inv(VR)
+    except np.linalg.LinAlgError:
+        return None
+    # condition number from Frobenius norms (an upper bound of the 2-norm one, times 2n)
+    cond = np.linalg.norm(VR, axis=(1, 2)) * np.linalg.norm(VRinv, axis=(1, 2))
+    if not np.all(cond < _COND_MAX):
+        return None
+    W = VRinv[:, :, n:] @ Minv                                      # (B, 2n, n)
+    P, R = W @ Kf, W @ Cf                                           # (B, 2n, N)
+    # J_adj = [[-J22, J12], [J21, -J11]] per block
+    JP = _apply_block(-J22, J12, J21, -J11, P)
+    JR = _apply_block(-J22, J12, J21, -J11, R)
+    Q = np.concatenate([JP, P + JR, R], axis=2)
+    Vtop, Vbot = VR[:, :n], VR[:, n:]
+    # V_bot J: columns (2k, 2k+1) of V_bot mixed by J_k (J acts from the right)
+    VbJ = np.empty_like(Vbot)
+    VbJ[:, :, 0::2] = Vbot[:, :, 0::2] * J11[:, None] + Vbot[:, :, 1::2] * J21[:, None]
+    VbJ[:, :, 1::2] = Vbot[:, :, 0::2] * J12[:, None] + Vbot[:, :, 1::2] * J22[:, None]
+    Ceff = Dq @ Vtop + Dv @ Vbot + Da @ VbJ
+    DaMinv = Da @ Minv
+    G = np.concatenate([Ceff, DaMinv @ Kf + Ex, DaMinv @ Cf + Ev], axis=2)
+    return RealModalMaps(Q=Q, c0=J11 * J22 - J12 * J21, c1=-(J11 + J22), G=G)
+
+
+class ResponseEvaluator:
+    """Evaluates ``Y = H_y L`` of :class:`RealModalMaps` on one grid and road factor.
+
+    Holds ``[L; s L; s² L]`` and the work arrays, reused across calls (for one design the
+    stack lives inside the work array itself: fresh arrays of this size cost page faults
+    comparable to the arithmetic).
+
+    Parameters
+    ----------
+    w : ndarray, (nf,)
+        Angular frequencies [rad/s].
+    L : ndarray, (N, T, nf)
+        Road factor [m/sqrt(Hz)] (``G_in = L L^H`` per frequency).
+    n_blocks : int
+        Number of 2x2 blocks (the model's DOF count ``n``).
+    n_outputs : int
+        Number of outputs ``p``.
+    batch : int
+        Largest number of designs per call.
+    """
+
+    def __init__(self, w, L, n_blocks: int, n_outputs: int, batch: int = 1):
+        N, T, nf = L.shape
+        self.w = np.asarray(w, dtype=float)
+        self.shape = (N, T, nf)
+        m = self.m = 2 * n_blocks
+        k2 = 2 * T * nf
+        # rows of Z: [z (m); L; s L] per design; with one design also s² L, so that the
+        # numerator product reads its input from the same array it writes z into
+        self.Z = np.empty((batch, m + (3 if batch == 1 else 2) * N, k2))
+        L3 = self.Z[0, m:] if batch == 1 else np.empty((3 * N, k2))
+        stack = L3.view(complex).reshape(3, N, T, nf)
+        stack[0] = L
+        np.multiply(L, 1j * self.w, out=stack[1])
+        np.multiply(L, -(self.w * self.w), out=stack[2])
+        if batch > 1:
+            self.Z[:, m:] = L3[:2 * N]
+        self.L3 = L3                                                    # (3N, 2 T nf)
+        self.rows = m + 2 * N
+        self.Y = np.empty((batch, n_outputs, k2))
+        self.inv = np.empty((batch, n_blocks, nf), complex)
+
+    def __call__(self, maps: RealModalMaps) -> np.ndarray:
+        """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf) (overwritten by
+        the next call)."""
+        B = maps.Q.shape[0]
+        _, T, nf = self.shape
+        m, n = self.m, self.m // 2
+        Z = self.Z[:B]
+        np.matmul(maps.Q, self.L3, out=Z[:, :m])                       # numerators
+        inv = self.inv[:B]                                              # 1/det_k(i w)
+        np.subtract(maps.c0[:, :, None], (self.w * self.w)[None, None, :], out=inv.real)
+        np.multiply(maps.c1[:, :, None], self.w[None, None, :], out=inv.imag)
+        np.reciprocal(inv, out=inv)
+        z = Z[:, :m].view(complex).reshape(B, n, 2, T, nf)
+        z *= inv[:, :, None, None, :]
+        return np.matmul(maps.G, Z[:, :self.rows], out=self.Y[:B])
