@@ -82,6 +82,28 @@ def test_selection_and_factored_form_agree():
     np.testing.assert_allclose(lazy.select(["b"]).psd("b"), full.psd("b"), rtol=1e-12)
 
 
+@pytest.mark.parametrize("layout, axes", [("fpr", (0, 1, 2)), ("pfr", (1, 0, 2)),
+                                          ("prf", (1, 2, 0))])
+def test_factor_layouts_give_the_dense_matrix(layout, axes):
+    """G = L L^H for a factor given in any of the three layouts (the dense product is the
+    reference), and the factored statistics (psd_all, variances, band) agree with it."""
+    rng = np.random.default_rng(3)
+    f = np.linspace(0.0, 5.0, 40)
+    L = rng.normal(size=(40, 3, 2)) + 1j * rng.normal(size=(40, 3, 2))     # (nf, p, r)
+    dense = Spectrum(f, L @ np.conj(np.swapaxes(L, 1, 2)), ["a", "b", "c"])
+    lazy = Spectrum.from_factor(f, np.transpose(L, axes), ["a", "b", "c"], layout=layout)
+    np.testing.assert_allclose(lazy.data, dense.data, rtol=1e-12)
+    np.testing.assert_allclose(lazy.psd_all(), np.real(np.diagonal(dense.data, axis1=1,
+                                                                    axis2=2)), rtol=1e-12)
+    got = lazy.variances(["c", "a"], warn=False)
+    assert got["c"] == pytest.approx(dense.variance("c", warn=False), rel=1e-12)
+    assert got["a"] == pytest.approx(dense.variance("a", warn=False), rel=1e-12)
+    np.testing.assert_allclose(lazy.band(1.0, 3.0).csd("a", "b"),
+                               dense.band(1.0, 3.0).csd("a", "b"), rtol=1e-12)
+    with pytest.raises(ValueError, match="layout: must be 'fpr', 'pfr' or 'prf'"):
+        Spectrum.from_factor(f, L, ["a", "b", "c"], layout="rfp")
+
+
 @pytest.mark.parametrize(
     "f, data, match",
     [

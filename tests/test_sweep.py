@@ -56,16 +56,44 @@ def test_dask_local_cluster_gives_the_same_table(serial):
     same_table(par, serial)
 
 
-def test_batched_path_equals_reference_path():
-    """The fast path (affine matrices, batched modal evaluation) against design-by-design."""
-    grid = {"csf": [3e3, 9e3], "ksr": [3.5e6, 5e6], "mur": [700.0, 900.0]}
-    kw = dict(indices=[*INDICES, "body_accel_rms", "roll_accel_rms", "max.stroke_rms"],
-              coherence=rv.road.Isotropic(), progress=False)
-    fast = sweep("full_car", grid, ROAD, 25.0, method="batched", **kw)
-    ref = sweep("full_car", grid, ROAD, 25.0, method="reference", **kw)
+ALL_WHEEL_INDICES = ["max.dlc", "max.stroke_rms", "max.tire_force_rms", "max.static_load",
+                     "max.liftoff_probability", "max.damage_factor", "weighted_accel_rms"]
+
+
+@pytest.mark.parametrize("model, grid, indices", [
+    pytest.param("full_car", {"csf": [3e3, 9e3], "ksr": [3.5e6, 5e6], "mur": [700.0, 900.0]},
+                 [*INDICES, "body_accel_rms", "roll_accel_rms", "max.stroke_rms"],
+                 id="full-car-mass-stiffness-damping"),
+    pytest.param("quarter_car", {"cs": [2e3, 15e3, 2e5, 6e5], "ct": [0.0, 5e4]},
+                 ["body_accel_rms", "stroke_rms.W", "tire_force_rms.W", "dlc.W",
+                  "liftoff_probability.W", "damage_factor.W", "static_load.W", "speed"],
+                 id="quarter-car-into-overdamped"),
+    pytest.param("half_car", {"ms": [900.0, 1500.0], "Iy": [1500.0, 2600.0],
+                              "ksr": [2e4, 5e4]},
+                 ["pitch_accel_rms", *ALL_WHEEL_INDICES], id="half-car-pitch"),
+    pytest.param("walking_beam", {"m2": [3900.0, 5000.0], "k3": [1e6, 1.6e6],
+                                  "c3": [1.5e4, 3e4]}, ALL_WHEEL_INDICES, id="walking-beam"),
+])
+def test_batched_path_equals_reference_path(model, grid, indices):
+    """The fast path (affine plan, batched real modal form, index arrays) against the
+    design-by-design reference path, including designs whose modes are overdamped."""
+    kw = dict(indices=indices, coherence=rv.road.Isotropic(), progress=False)
+    fast = sweep(model, grid, ROAD, 25.0, method="batched", **kw)
+    ref = sweep(model, grid, ROAD, 25.0, method="reference", **kw)
+    assert len(fast.rows) == len(ref.rows) >= 4
     for ra, rb in zip(fast.rows, ref.rows, strict=True):
-        for k in kw["indices"]:
-            assert ra[k] == pytest.approx(rb[k], rel=1e-9)
+        for k in indices:
+            assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
+
+
+def test_batched_method_refuses_a_non_affine_sweep():
+    """A parameter that moves the wheels (the wheelbase) cannot use the affine plan."""
+    kw = dict(indices=["max.dlc"], progress=False)
+    with pytest.raises(ValueError, match="batched path does not apply"):
+        sweep("half_car", {"a": [1.0, 1.3]}, ROAD, 20.0, method="batched", **kw)
+    auto = sweep("half_car", {"a": [1.0, 1.3]}, ROAD, 20.0, **kw)
+    ri = rv.ride_indices(rv.vehicles.half_car(a=1.3), ROAD, 20.0, f=auto.f)
+    assert auto.rows[1]["max.dlc"] == pytest.approx(max(ri.dlc.values()), rel=1e-9)
 
 
 def test_outputs_and_plots(serial, tmp_path):

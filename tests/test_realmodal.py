@@ -1,0 +1,105 @@
+"""The real block-diagonal modal form against direct solves and closed forms."""
+
+import numpy as np
+import pytest
+
+import randvib as rv
+from randvib.road import ISO8608, Isotropic
+from randvib.vehicle.realmodal import ResponseEvaluator, real_modal_maps
+
+F = np.geomspace(0.1, 80.0, 600)
+W = 2 * np.pi * F
+
+
+def _stack(models, outputs):
+    """The ten matrices of ``real_modal_maps`` for several models, stacked on axis 0."""
+    mats = []
+    for car in models:
+        o = car.outputs
+        idx = o.index(outputs)
+        mats.append([car.M, car.C, car.K, car.Kf, car.Cf]
+                    + [m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev)])
+    return [np.stack(col) for col in zip(*mats, strict=True)]
+
+
+def _solve_reference(car, outputs, L):
+    """Y = H_y L with H from stacked LAPACK solves (the reference path), (p, T, nf)."""
+    H = car.frf(F, outputs, method="solve").H                       # (nf, p, N)
+    return np.einsum("fpj,jtf->ptf", H, L)
+
+
+@pytest.mark.parametrize("designs", [
+    pytest.param([{"cs": 15e3}], id="underdamped"),
+    pytest.param([{"cs": 2e5, "ct": 0.0}], id="two-real-eigenvalues"),
+    pytest.param([{"cs": 15e3}, {"cs": 2e5}, {"cs": 6e5, "ct": 5e4}], id="mixed-batch"),
+])
+def test_batched_real_form_equals_stacked_solves(designs):
+    """One batch may hold designs with complex pairs only, and with real eigenvalue pairs
+    (overdamped modes); every design must match its own direct solve."""
+    cars = [rv.vehicles.quarter_car(**d) for d in designs]
+    outputs = ["body.accel", "stroke.W", "tire.W.force", "wheel.W.accel"]
+    L = rv.road.excitation(ISO8608("C"), F, 20.0, cars[0].wheel_positions)._lowrank
+    maps = real_modal_maps(*_stack(cars, outputs))
+    assert maps is not None
+    Y = ResponseEvaluator(W, L, cars[0].n_dof, len(outputs), batch=len(cars))(maps)
+    Y = Y.view(complex).reshape(len(cars), len(outputs), *L.shape[1:])
+    for b, car in enumerate(cars):
+        ref = _solve_reference(car, outputs, L)
+        np.testing.assert_allclose(Y[b], ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+
+
+@pytest.mark.parametrize("model", ["full_car", "walking_beam", "tandem_truck"])
+def test_full_models_in_one_batch(model):
+    """Batches of the larger library models (varied damping) against direct solves."""
+    make = rv.vehicles.MODELS[model]
+    base = make()
+    stiff = rv.vehicle.VehicleModel(name=base.name, dofs=base.dofs, M=base.M, C=3.0 * base.C,
+                                    K=base.K, Kf=base.Kf, Cf=3.0 * base.Cf, wheels=base.wheels,
+                                    outputs=base.outputs)
+    cars = [base, stiff]
+    outputs = list(cars[0].outputs.labels)
+    L = rv.road.excitation(ISO8608("C"), F, 25.0, cars[0].wheel_positions,
+                           coherence=Isotropic())._lowrank
+    maps = real_modal_maps(*_stack(cars, outputs))
+    Y = ResponseEvaluator(W, L, cars[0].n_dof, len(outputs), batch=2)(maps)
+    Y = Y.view(complex).reshape(2, len(outputs), *L.shape[1:])
+    for b, car in enumerate(cars):
+        ref = _solve_reference(car, outputs, L)
+        for i, name in enumerate(outputs):  # outputs that vanish by symmetry: round-off
+            np.testing.assert_allclose(Y[b, i], ref[i], rtol=1e-9,
+                                       atol=1e-12 * np.abs(ref[i]).max(), err_msg=name)
+
+
+@pytest.mark.parametrize("c", [2.0 - 1e-6, 2.0 - 1e-9, 2.0 + 1e-9, 2.0 + 1e-6])
+def test_near_critical_damping_matches_closed_form(c):
+    """m = k = 1: H = 1 / (1 - w² + i c w) for the displacement under a unit force; near
+    c = 2 the eigenvalues pass from a complex pair to two real ones."""
+    one = lambda x: np.array([[[x]]])  # noqa: E731
+    maps = real_modal_maps(one(1.0), one(c), one(1.0), one(1.0), one(0.0), one(1.0),
+                           one(0.0), one(0.0), one(0.0), one(0.0))
+    w = np.linspace(0.0, 5.0, 501)
+    Y = ResponseEvaluator(w, np.ones((1, 1, w.size), complex), 1, 1)(maps)
+    np.testing.assert_allclose(Y.view(complex).ravel(), 1.0 / (1.0 - w ** 2 + 1j * c * w),
+                               rtol=1e-9)
+
+
+def test_defective_modes_fall_back_to_the_solve_path():
+    """Exactly critical damping has a defective eigenvalue: no modal form (None), and
+    analyze() then uses stacked solves; the variance matches the closed form."""
+    one = lambda x: np.array([[[x]]])  # noqa: E731
+    assert real_modal_maps(one(1.0), one(2.0), one(1.0), one(1.0), one(0.0), one(1.0),
+                           one(0.0), one(0.0), one(0.0), one(0.0)) is None
+    asm = rv.vehicle.Assembly("critical")
+    m, k = 100.0, 4e4
+    asm.add_body("mass", mass=m)
+    asm.add_tire("W", "mass", k=k, c=2.0 * np.sqrt(k * m))
+    car = asm.build()
+    assert car.modes().damping_ratio == pytest.approx([1.0], rel=1e-6)
+    f = np.geomspace(1e-3, 1e5, 40001)  # the PSD falls as f^-2: 4e-5 beyond 1e5 Hz
+    road = rv.road.PowerLaw(Gd0=1e-6, w=2.0, n0=1.0)        # white road velocity
+    res = rv.analyze(car, road, 10.0, f, outputs=["tire.W.deflection"], check_grid=False)
+    # relative displacement z of m z'' + c z' + k z = -m xi'' under white road velocity of
+    # two-sided PSD S_v per rad/s: E[z²] = pi S_v m / c (base excitation, DESIGN.md)
+    Sv = np.pi * 1e-6 * 10.0
+    assert res.spectrum.variance("tire.W.deflection") == pytest.approx(
+        np.pi * Sv * m / (2.0 * np.sqrt(k * m)), rel=1e-3)
