@@ -229,7 +229,6 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
     if chunk is None:  # Z and Y of a chunk ~16 MB
         chunk = int(np.clip(16e6 // (8 * (2 * n + 2 * N + p) * 2 * T * f.size), 4, 64))
     chunk = max(1, min(chunk, len(designs)))
-    evaluator = ResponseEvaluator(w, L, n, p, chunk)
     fields = {name.removeprefix("max.").partition(".")[0] for name in indices}
     weighted = "weighted_accel_rms" in fields
     if weighted:  # |Wk|² on the float view's (t, f, re/im) order
@@ -239,28 +238,29 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
     heave = np.array([d.endswith(".z") for d in plan.dofs], dtype=float)
     values = np.array([[d[k] for k in plan.names] for d in designs], dtype=float)
     table = {name: np.empty(len(designs)) for name in indices}
-    for start in range(0, len(designs), chunk):
-        M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev = plan.matrices(values[start:start + chunk])
-        B = len(M)
-        maps = real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev)
-        if maps is None:
-            return None
-        Y = evaluator(maps)                                             # (B, p, 2 T nf)
-        rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
-        aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
-        # statics: K q_s = -g m on the heave coordinates, P0 = -Kf^T q_s
-        Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
-        qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
-        P0 = -np.einsum("bnj,bn->bj", Kf, qs)                           # (B, N)
-        cache: dict[str, object] = {}
-        for name in indices:
-            field, _, key = name.removeprefix("max.").partition(".")
-            if field not in cache:
-                cache[field] = _field_arrays(plan, field, rms, aw, P0, speed)
-            val = cache[field]
-            if name.startswith("max."):
-                val = np.max(np.stack(list(val.values())), axis=0)
-            elif isinstance(val, dict):
-                val = val[key]
-            table[name][start:start + B] = val
+    with ResponseEvaluator(w, L, n, p, chunk) as evaluator:
+        for start in range(0, len(designs), chunk):
+            M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev = plan.matrices(values[start:start + chunk])
+            B = len(M)
+            maps = real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev)
+            if maps is None:
+                return None
+            Y = evaluator(maps)                                             # (B, p, 2 T nf)
+            rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
+            aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
+            # statics: K q_s = -g m on the heave coordinates, P0 = -Kf^T q_s
+            Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
+            qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
+            P0 = -np.einsum("bnj,bn->bj", Kf, qs)                           # (B, N)
+            cache: dict[str, object] = {}
+            for name in indices:
+                field, _, key = name.removeprefix("max.").partition(".")
+                if field not in cache:
+                    cache[field] = _field_arrays(plan, field, rms, aw, P0, speed)
+                val = cache[field]
+                if name.startswith("max."):
+                    val = np.max(np.stack(list(val.values())), axis=0)
+                elif isinstance(val, dict):
+                    val = val[key]
+                table[name][start:start + B] = val
     return table

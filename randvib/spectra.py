@@ -22,9 +22,9 @@ _TWO_PI = 2.0 * np.pi
 
 def _abs2_sum(L: np.ndarray) -> np.ndarray:
     """``sum_r |L[..., r, f]|²`` of a factor (..., r, nf)."""
-    sq = np.square(L.real)
-    sq += np.square(L.imag)
-    return sq.sum(axis=-2)
+    G = np.einsum("...rf,...rf->...f", L.real, L.real)
+    G += np.einsum("...rf,...rf->...f", L.imag, L.imag)
+    return G
 
 
 class Spectrum:

@@ -103,3 +103,27 @@ def test_defective_modes_fall_back_to_the_solve_path():
     Sv = np.pi * 1e-6 * 10.0
     assert res.spectrum.variance("tire.W.deflection") == pytest.approx(
         np.pi * Sv * m / (2.0 * np.sqrt(k * m)), rel=1e-3)
+
+
+def test_results_never_alias_the_pooled_work_arrays():
+    """analyze() borrows its work arrays; a result must survive later analyses intact."""
+    car = rv.vehicles.full_car()
+    first = rv.analyze(car, ISO8608("C"), 20.0, F, coherence=Isotropic(), check_grid=False)
+    rv.analyze(car, ISO8608("E"), 30.0, F, coherence=Isotropic(), check_grid=False)
+    again = rv.analyze(car, ISO8608("C"), 20.0, F, coherence=Isotropic(), check_grid=False)
+    np.testing.assert_array_equal(first.psd("seat.accel"), again.psd("seat.accel"))
+
+
+def test_workspace_lends_each_array_to_one_borrower_and_stays_bounded():
+    from randvib import _workspace
+
+    a = _workspace.borrow((3, 5))
+    b = _workspace.borrow((3, 5))
+    assert a is not b                      # concurrent borrowers never share
+    _workspace.give_back(a)
+    assert _workspace.borrow((3, 5)) is a  # a spare is reused
+    for k in range(2 * _workspace.MAX_ARRAYS):
+        _workspace.give_back(np.empty((k + 1, 7)))
+    assert len(_workspace._spares) <= _workspace.MAX_ARRAYS
+    _workspace.give_back(np.empty(int(_workspace.MAX_BYTES // 8) + 1))  # too big: dropped
+    assert all(x.nbytes <= _workspace.MAX_BYTES for x in _workspace._spares.values())

@@ -154,5 +154,7 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
         lam, U = np.linalg.eigh(gam)
         F = np.ascontiguousarray(np.transpose(U * np.sqrt(np.clip(lam, 0.0, None))[:, None, :],
                                               (1, 2, 0)))
-    L = ph[which][:, None, :] * F[track_of]
+    L = np.empty((len(pos), F.shape[1], f.size), complex)
+    for j in range(len(pos)):  # per wheel (few), vectorised over tracks and frequencies
+        np.multiply(ph[which[j]], F[track_of[j]], out=L[j])
     return Spectrum._from_trusted_factor(f, L, [w.name for w in pos], "m")

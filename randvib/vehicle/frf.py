@@ -167,8 +167,10 @@ def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray 
     f = np.asarray(f, dtype=float)
     _, T, nf = input_factor.shape
     p = maps.G.shape[1]
-    evaluate = ResponseEvaluator(_TWO_PI * f, input_factor, vehicle.n_dof, p)
-    return evaluate(maps)[0].view(complex).reshape(p, T, nf)
+    Y = np.empty((1, p, 2 * T * nf))
+    with ResponseEvaluator(_TWO_PI * f, input_factor, vehicle.n_dof, p) as evaluate:
+        evaluate(maps, out=Y)
+    return Y[0].view(complex).reshape(p, T, nf)
 
 
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _workspace
+
 __all__ = ["RealModalMaps", "ResponseEvaluator", "real_modal_maps"]
 
 _COND_MAX = 1e8
@@ -147,9 +149,10 @@ def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None
 class ResponseEvaluator:
     """Evaluates ``Y = H_y L`` of :class:`RealModalMaps` on one grid and road factor.
 
-    Holds ``[L; s L; s² L]`` and the work arrays, reused across calls (for one design the
-    stack lives inside the work array itself: fresh arrays of this size cost page faults
-    comparable to the arithmetic).
+    Holds ``[L; s L; s² L]`` and the work arrays, reused across calls and borrowed from (and,
+    by :meth:`close` or the ``with`` statement, given back to) a small pool, so that repeated
+    analyses do not fault fresh pages in. For one design the stack lives inside the work
+    array itself.
 
     Parameters
     ----------
@@ -163,6 +166,18 @@ class ResponseEvaluator:
         Number of outputs ``p``.
     batch : int
         Largest number of designs per call.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> one = lambda x: np.array([[[x]]])
+    >>> maps = real_modal_maps(one(1.0), one(0.2), one(4.0), one(4.0), one(0.0), one(1.0),
+    ...                        one(0.0), one(0.0), one(0.0), one(0.0))
+    >>> w = np.array([0.0, 2.0])                      # static and resonant
+    >>> with ResponseEvaluator(w, np.ones((1, 1, 2), complex), 1, 1) as evaluate:
+    ...     Y = evaluate(maps).view(complex).ravel().copy()  # (its work array goes back)
+    >>> Y.real.round(12).tolist(), Y.imag.round(12).tolist()  # 4/(4 - w² + 0.2 i w)
+    ([1.0, 0.0], [0.0, -10.0])
     """
 
     def __init__(self, w, L, n_blocks: int, n_outputs: int, batch: int = 1):
@@ -173,8 +188,13 @@ class ResponseEvaluator:
         k2 = 2 * T * nf
         # rows of Z: [z (m); L; s L] per design; with one design also s² L, so that the
         # numerator product reads its input from the same array it writes z into
-        self.Z = np.empty((batch, m + (3 if batch == 1 else 2) * N, k2))
-        L3 = self.Z[0, m:] if batch == 1 else np.empty((3 * N, k2))
+        self.Z = _workspace.borrow((batch, m + (3 if batch == 1 else 2) * N, k2))
+        self._own = [self.Z]
+        if batch == 1:
+            L3 = self.Z[0, m:]
+        else:
+            L3 = _workspace.borrow((3 * N, k2))
+            self._own.append(L3)
         stack = L3.view(complex).reshape(3, N, T, nf)
         stack[0] = L
         np.multiply(L, 1j * self.w, out=stack[1])
@@ -183,15 +203,36 @@ class ResponseEvaluator:
             self.Z[:, m:] = L3[:2 * N]
         self.L3 = L3                                                    # (3N, 2 T nf)
         self.rows = m + 2 * N
-        self.Y = np.empty((batch, n_outputs, k2))
-        self.inv = np.empty((batch, n_blocks, nf), complex)
+        self.inv = _workspace.borrow((batch, n_blocks, nf), complex)
+        self._own.append(self.inv)
+        self._out_shape = (batch, n_outputs, k2)
+        self.Y = None
 
-    def __call__(self, maps: RealModalMaps) -> np.ndarray:
-        """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf) (overwritten by
-        the next call)."""
+    def __enter__(self) -> ResponseEvaluator:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Give the work arrays back (the evaluator cannot be called after this)."""
+        _workspace.give_back(*self._own)
+        self._own = []
+        self.Z = self.L3 = self.inv = self.Y = None
+
+    def __call__(self, maps: RealModalMaps, out: np.ndarray | None = None) -> np.ndarray:
+        """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf).
+
+        Written to ``out`` if given (float, (>= B, p, 2 T nf)), else to a work array that
+        the next call overwrites and :meth:`close` gives back."""
         B = maps.Q.shape[0]
         _, T, nf = self.shape
         m, n = self.m, self.m // 2
+        if out is None:
+            if self.Y is None:
+                self.Y = _workspace.borrow(self._out_shape)
+                self._own.append(self.Y)
+            out = self.Y
         Z = self.Z[:B]
         np.matmul(maps.Q, self.L3, out=Z[:, :m])                       # numerators
         inv = self.inv[:B]                                              # 1/det_k(i w)
@@ -200,4 +241,4 @@ class ResponseEvaluator:
         np.reciprocal(inv, out=inv)
         z = Z[:, :m].view(complex).reshape(B, n, 2, T, nf)
         z *= inv[:, :, None, None, :]
-        return np.matmul(maps.G, Z[:, :self.rows], out=self.Y[:B])
+        return np.matmul(maps.G, Z[:, :self.rows], out=out[:B])
