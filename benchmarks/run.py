@@ -24,6 +24,7 @@ import scipy.linalg as sla
 from scipy import signal
 
 import randvib as rv
+from randvib import _workspace
 from randvib.ride import RideIndices, weighting
 
 RIDE_OUTPUTS = ["body.accel", "body.pitch_accel", "body.roll_accel", "seat.accel",
@@ -124,9 +125,13 @@ def sweep_bench(n_per_axis: int, n_control: int) -> dict:
     t_serial = time.perf_counter() - t
     assert len(res.rows) == n_designs
     with ProcessPoolExecutor(2) as pool:
+        # start the workers (imports) first: a pool is made once and reused
+        rv.sweep("full_car", {k: v[:2] for k, v in grid.items()}, ROAD, SPEED, executor=pool,
+                 **kw)
         t = time.perf_counter()
         rv.sweep("full_car", grid, ROAD, SPEED, executor=pool, **kw)
         t_pool = time.perf_counter() - t
+    _workspace._spares.clear()  # count the work arrays the sweep borrows, too
     tracemalloc.start()
     rv.sweep("full_car", {k: v[: max(2, n_per_axis // 2)] for k, v in grid.items()}, ROAD,
              SPEED, **kw)

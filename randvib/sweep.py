@@ -14,10 +14,13 @@ import csv
 import io
 import itertools
 import json
+import multiprocessing
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from .analysis import analyze
 from .ride import RideIndices
@@ -56,7 +59,17 @@ def _evaluate(task) -> list[dict]:
     (:mod:`randvib.batched`), else (or if its modes do not pair into well-conditioned real
     blocks, unless ``method="batched"``) design by design by the reference path.
     """
-    factory, base, designs, road, speed, coherence, f, indices, method, s_in, plan = task
+    *job, blas_threads = task
+    if blas_threads is None or multiprocessing.parent_process() is None:
+        return _evaluate_job(*job)
+    # a process-pool worker: its BLAS threads would compete with the other workers' for the
+    # same cores (measured 3.5x slower on 2 cores with 2 workers x 2 threads)
+    with threadpool_limits(limits=blas_threads, user_api="blas"):
+        return _evaluate_job(*job)
+
+
+def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, method, s_in,
+                  plan) -> list[dict]:
     if plan is not None:
         from .batched import batched_indices
 
@@ -182,7 +195,9 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     base : dict, optional
         Fixed keyword arguments of the factory.
     executor : concurrent.futures.Executor, optional
-        Where to run the chunks (default: in this process).
+        Where to run the chunks (default: in this process). In worker processes the BLAS
+        threads are limited to the machine's cores divided by the executor's workers, so
+        that the workers do not oversubscribe the cores.
     chunk_size : int, optional
         Designs per task (default: about four tasks per worker).
     progress : bool, optional
@@ -237,8 +252,10 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
             raise ValueError("method: the batched path does not apply to this sweep (a "
                              "parameter enters the matrices non-affinely or moves a wheel, "
                              "or an index is not available on it)")
-    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in, plan)
-             for c in chunks]
+    # BLAS threads per worker process: the cores shared out among the workers
+    blas_threads = None if executor is None else max(1, (os.cpu_count() or 1) // workers)
+    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in, plan,
+              blas_threads) for c in chunks]
     bar = _bar(len(designs), progress)
     rows: list[dict] = []
     try:

@@ -46,6 +46,34 @@ def test_process_pool_gives_the_same_table(serial):
     same_table(par, serial)
 
 
+def _blas_threads_during_evaluation(task):
+    """(Runs in a worker) the BLAS thread count while ``_evaluate`` works on ``task``."""
+    import importlib
+
+    from threadpoolctl import threadpool_info
+
+    s = importlib.import_module("randvib.sweep")  # (the package exports the function)
+    seen, job = [], s._evaluate_job
+    s._evaluate_job = lambda *a: seen.append(
+        [p["num_threads"] for p in threadpool_info() if p["user_api"] == "blas"]) or job(*a)
+    s._evaluate(task)
+    return seen[0]
+
+
+def test_process_pool_workers_limit_their_blas_threads():
+    """Workers x BLAS threads must not exceed the cores (2 x 2 on 2 cores ran 3.5x slower)."""
+    f = np.geomspace(0.02, 100.0, 400)
+    task = ("quarter_car", {}, [{"cs": 9e3}], ROAD, 20.0, None, f, ["body_accel_rms"],
+            "reference", None, None, 1)
+    with ProcessPoolExecutor(1) as pool:
+        # (numpy and scipy may each load their own BLAS: every one is limited)
+        assert set(pool.submit(_blas_threads_during_evaluation, task).result()) == {1}
+    # in the main process (serial runs, thread pools) nothing is limited
+    from threadpoolctl import threadpool_info
+    before = [p["num_threads"] for p in threadpool_info() if p["user_api"] == "blas"]
+    assert _blas_threads_during_evaluation(task) == before
+
+
 def test_dask_local_cluster_gives_the_same_table(serial):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
