@@ -1,5 +1,7 @@
 """Coherence models: Heath's integral against closed forms; limits of the other models."""
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy import special
@@ -39,6 +41,29 @@ def test_heath_numeric_for_exponential_correlation(a):
     gamma = Isotropic(method="numeric")(n, Y, FirstOrderRational(S0=1e-5, a=a))
     r = np.sqrt(a ** 2 + (2 * np.pi * n) ** 2)
     np.testing.assert_allclose(gamma, r * Y * special.k1(r * Y), rtol=0, atol=2e-6)
+
+
+@pytest.mark.parametrize("B, n_max", [(1.8, 2.83), (0.9, 1.0)])
+def test_heath_band_limited_road_matches_adaptive_quadrature(B, n_max):
+    """A band-limited PSD vanishes for sqrt(n² + eta²) > n_max, a jump in Heath's integrand
+    at eta = sqrt(n_max² - n²); the reference is scipy's adaptive quad on sub-intervals that
+    end exactly there (half Bessel periods before it)."""
+    from scipy import integrate
+
+    road = ISO8608("C", n_min=0.011, n_max=n_max)
+    n = np.geomspace(0.012, 0.999 * n_max, 25)
+    got = Isotropic()(n, B, road)
+    c = 2 * np.pi * B
+
+    def reference(nn):
+        edge = np.sqrt(n_max ** 2 - nn ** 2)
+        cuts = [*np.arange(0.0, edge, 1 / (2 * B)), edge]
+        total = sum(integrate.quad(lambda e: road(np.array([np.hypot(nn, e)]))[0]
+                                   * special.j1(c * e), lo, hi, epsabs=0, epsrel=1e-12,
+                                   limit=200)[0] for lo, hi in itertools.pairwise(cuts))
+        return 1.0 - c * total / road(np.array([nn]))[0]
+
+    np.testing.assert_allclose(got, [reference(x) for x in n], rtol=0, atol=1e-9)
 
 
 def test_heath_general_power_law_limits():

@@ -30,6 +30,7 @@ __all__ = [
 ]
 
 _TWO_PI = 2.0 * np.pi
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(8)
 
 
 def _n_array(n) -> np.ndarray:
@@ -84,9 +85,11 @@ class Isotropic(Coherence):
     ``gamma(n) = 1 - (2 pi B / Gd(n)) integral_0^inf Gd(sqrt(n² + eta²)) J1(2 pi B eta) d eta``
 
     (eq. 25 written in cycles/m), evaluated numerically for any PSD model and vectorised over
-    ``n``: composite 8-point Gauss–Legendre panels, geometric near ``eta = 0`` and at most a
-    quarter of the Bessel period wide beyond, up to ``eta_max`` [cycles/m], plus the leading
-    asymptotic tail term ``Gd(r_max) J0(2 pi B eta_max) / (2 pi B)``. For a pure power law with
+    ``n``: composite 8-point Gauss–Legendre panels, 40 geometric ones near ``eta = 0`` and
+    half a Bessel period wide beyond, up to ``eta_max`` [cycles/m], plus the leading
+    asymptotic tail term ``Gd(r_max) J0(2 pi B eta_max) / (2 pi B)``. A band-limited PSD
+    (``n_max``) is integrated exactly up to its edge ``eta = sqrt(n_max² - n²)``, where the
+    integrand jumps to zero (no tail term). For a pure power law with
     ``w = 2`` the closed form is ``gamma = Omega B K1(Omega B)`` (``Omega = 2 pi n``), which is
     used directly unless ``method="numeric"``.
 
@@ -135,21 +138,19 @@ class Isotropic(Coherence):
         return self._numeric(n, B, model)
 
     @staticmethod
-    def _nodes(n_pos_min: float, B: float, eta_max: float) -> tuple[np.ndarray, np.ndarray]:
-        """Quadrature nodes and weights on [0, eta_max] [cycles/m]."""
+    def _nodes(n_pos_min: float, B: float, eta_max: float):
+        """Panel edges, quadrature nodes and weights on [0, eta_max] [cycles/m]."""
         lo = max(min(n_pos_min, 1.0 / B) * 1e-4, 1e-9)
         period = 1.0 / B  # J1(2 pi B eta) has period ~ 1/B in eta
-        geo = np.geomspace(lo, min(period, eta_max), 120)
+        geo = np.geomspace(lo, min(period, eta_max), 40)
         lin = np.arange(geo[-1], eta_max, period / 2.0)
         edges = np.unique(np.concatenate([[0.0], geo, lin, [eta_max]]))
-        x, w = np.polynomial.legendre.leggauss(8)
         a, b = edges[:-1, None], edges[1:, None]
-        nodes = (0.5 * (b - a) * x + 0.5 * (b + a)).ravel()
-        weights = (0.5 * (b - a) * w).ravel()
-        return nodes, weights
+        nodes = (0.5 * (b - a) * _GL_X + 0.5 * (b + a)).ravel()
+        weights = (0.5 * (b - a) * _GL_W).ravel()
+        return edges, nodes, weights
 
     def _numeric(self, n, B, model):
-        out = np.zeros(n.shape)
         flat = n.ravel()
         gd_n = np.asarray(model(flat), dtype=float)
         ok = (flat > 0) & (gd_n > 0)
@@ -158,19 +159,37 @@ class Isotropic(Coherence):
         if np.any(ok):
             c = _TWO_PI * B
             eta_max = self.eta_max or max(100.0, 20.0 * float(flat.max()))
-            eta, wts = self._nodes(float(flat[ok].min()), B, eta_max)
+            # a band-limited PSD vanishes for sqrt(n² + eta²) > n_max: integrate only up to
+            # the band edge E(n) = sqrt(n_max² - n²), the panel holding E(n) by its own rule
+            # (a jump inside a Gauss panel cost up to 0.02 in gamma near n_max)
+            top = getattr(model, "n_max", None)
+            if top is not None:
+                eta_max = min(eta_max, float(top))
+            edges, eta, wts = self._nodes(float(flat[ok].min()), B, eta_max)
             j1w = special.j1(c * eta) * wts
             tail_j0 = special.j0(c * eta_max) / c
+            panel_end = np.repeat(edges[1:], _GL_X.size)
             idx = np.flatnonzero(ok)
             for start in range(0, idx.size, 256):
                 sub = idx[start:start + 256]
-                nn = flat[sub][:, None]
-                gd_r = np.asarray(model(np.sqrt(nn ** 2 + eta[None, :] ** 2)), dtype=float)
-                integral = gd_r @ j1w
-                integral += np.asarray(model(np.sqrt(flat[sub] ** 2 + eta_max ** 2))) * tail_j0
+                nn = flat[sub]
+                gd_r = np.asarray(model(np.hypot(nn[:, None], eta[None, :])), dtype=float)
+                if top is None:
+                    integral = gd_r @ j1w
+                    integral += np.asarray(model(np.hypot(nn, eta_max))) * tail_j0
+                else:
+                    edge = np.sqrt(np.maximum(top ** 2 - nn ** 2, 0.0))
+                    whole = panel_end[None, :] <= edge[:, None]
+                    integral = np.where(whole, gd_r, 0.0) @ j1w
+                    k = np.clip(np.searchsorted(edges, edge, side="right") - 1, 0,
+                                edges.size - 2)
+                    lo = edges[k]
+                    half = 0.5 * (edge - lo)[:, None]
+                    e = half * _GL_X[None, :] + (lo[:, None] + half)
+                    g_part = np.asarray(model(np.hypot(nn[:, None], e)), dtype=float)
+                    integral += (g_part * special.j1(c * e) * half * _GL_W).sum(axis=1)
                 res[sub] = 1.0 - c * integral / gd_n[sub]
-        out = np.clip(res, -1.0, 1.0).reshape(n.shape)
-        return out
+        return np.clip(res, -1.0, 1.0).reshape(n.shape)
 
 
 class Parkhilovskii(Coherence):
