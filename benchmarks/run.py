@@ -212,6 +212,20 @@ def newmark_bench(steps: int, loop_steps: int) -> dict:
             "newmark_vs_lsim": t_lsim / t_ours}
 
 
+def crossing_bench() -> dict:
+    """A quarter car over seed 001's girder on a class B road: the rigid approach by the fast
+    Newmark then the coupled loop, against the coupled loop throughout."""
+    car = rv.vehicles.quarter_car()
+    beam = rv.timedomain.SimplySupportedBeam(L=40.4, EI=2.1e11 * 0.2122, m=7706.0, zeta=0.02,
+                                             n_modes=5)
+    kw = dict(road=rv.road.ISO8608("B", n_min=0.011, n_max=2.83), rng=1)
+    t_fast = best(lambda: rv.timedomain.cross(car, beam, 20.0, **kw), 3)
+    t_loop = best(lambda: rv.timedomain.cross(car, beam, 20.0, method="loop", **kw), 1)
+    steps = rv.timedomain.cross(car, beam, 20.0, **kw).t.size
+    return {"t_fast": t_fast, "t_loop": t_loop, "steps": steps,
+            "crossing_vs_loop": t_loop / t_fast}
+
+
 # ---------------------------------------------------------------------------- pavement
 
 def pavement_bench(nf_beam: int, nf_plate: int) -> dict:
@@ -292,6 +306,7 @@ def main(argv=None) -> dict:
     results["frf"] = frf_pipeline(4096, 5 if q else 9, with_loop=True)
     results["sweep"] = sweep_bench(6 if q else 10, 5 if q else 20)
     results["newmark"] = newmark_bench(200_000 if q else 1_000_000, 20_000 if q else 100_000)
+    results["crossing"] = crossing_bench()
     results["pavement"] = pavement_bench(256 if q else 1024, 32 if q else 128)
     results["scaling"] = scaling_bench(q)
     results["total_s"] = time.perf_counter() - t0
@@ -304,6 +319,7 @@ def main(argv=None) -> dict:
         "sweep_peak_mb": results["sweep"]["sweep_peak_mb"],
         "newmark_vs_loop": results["newmark"]["newmark_vs_loop"],
         "newmark_vs_lsim": results["newmark"]["newmark_vs_lsim"],
+        "crossing_vs_loop": results["crossing"]["crossing_vs_loop"],
         "beam_followup_s": results["pavement"]["beam_followup_s"],
         "plate_followup_s": results["pavement"]["plate_followup_s"],
         "scaling": {k: v["exponent"] for k, v in results["scaling"].items()},
@@ -330,6 +346,9 @@ def main(argv=None) -> dict:
                             f"{results['newmark']['t_randvib']:.2f} s; plain loop "
                             f"{results['newmark']['t_loop_extrapolated']:.1f} s"),
         ("newmark_vs_lsim", f"scipy.signal.lsim {results['newmark']['t_lsim']:.2f} s"),
+        ("crossing_vs_loop", f"quarter car over a 40 m girder, {results['crossing']['steps']} "
+                             f"steps in {results['crossing']['t_fast']:.2f} s; coupled loop "
+                             f"throughout {results['crossing']['t_loop']:.2f} s"),
         ("beam_followup_s", results["pavement"]["beam_grid"]),
         ("plate_followup_s", results["pavement"]["plate_grid"]),
     ]

@@ -105,6 +105,24 @@ def test_stiff_structure_converges_to_rigid_road_simulation():
     assert errors[2] < 1e-3
 
 
+@pytest.mark.parametrize("vehicle", ["quarter_car", "tandem_truck"])
+def test_fast_rigid_approach_equals_stepping_the_coupled_system_throughout(vehicle):
+    """The approach (vehicle on the rigid road, structure at rest) by the fast Newmark, then
+    the coupled loop, against the coupled loop from t = 0 (the reference)."""
+    car = rv.vehicles.MODELS[vehicle]()
+    beam = SimplySupportedBeam(**BRIDGE, zeta=0.02, n_modes=3)
+    road = rv.road.ISO8608("B", n_min=0.011, n_max=2.83)
+    kw = dict(speed=15.0, dt=2e-3, road=road, rng=7, approach=25.0, exit_time=0.3)
+    fast = cross(car, beam, **kw)
+    ref = cross(car, beam, method="loop", **kw)
+    for w in car.wheel_names:
+        np.testing.assert_allclose(fast.contact_force(w), ref.contact_force(w), rtol=1e-9,
+                                   atol=1e-9 * np.abs(ref.contact_force(w)).max())
+    np.testing.assert_allclose(fast.a, ref.a, rtol=1e-9, atol=1e-9 * np.abs(ref.a).max())
+    with pytest.raises(ValueError, match="method: must be 'auto' or 'loop'"):
+        cross(car, beam, method="fast", **kw)
+
+
 def test_seed001_bridge_and_truck_frequencies():
     """Bridge: the paper's 2.35 Hz within 2 %. Truck: the paper reports 4.0 Hz (body) and
     19.5 Hz (axle); with our assumed geometry (Fig. 7 is missing: 4.0 m wheelbase, CG at 70 %,

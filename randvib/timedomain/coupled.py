@@ -28,6 +28,7 @@ from ..road.coherence import Coherence
 from ..road.profile import Profile
 from ..road.psd import RoadPSD
 from ..vehicle.model import VehicleModel
+from .newmark import newmark
 
 __all__ = ["Crossing", "FoundationBeam", "MovingForce", "SimplySupportedBeam", "cross",
            "dif_statistics", "moving_force"]
@@ -247,7 +248,8 @@ def _roughness(vehicle, road, profile, coherence, v, dt, nt, rng):
 
 def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadPSD | None = None,
           rng=None, *, coherence: Coherence | None = None, profile: Profile | None = None,
-          approach: float | None = None, exit_time: float = 0.0) -> Crossing:
+          approach: float | None = None, exit_time: float = 0.0,
+          method: str = "auto") -> Crossing:
     """Simulate ``vehicle`` (a VehicleModel or a :class:`MovingForce`) crossing ``structure``.
 
     Parameters
@@ -273,12 +275,19 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
         (0 for a moving force).
     exit_time : float
         Extra time after the last wheel leaves the bridge [s].
+    method : {"auto", "loop"}
+        ``"auto"`` integrates the rigid approach, where vehicle and structure are decoupled,
+        by the fast constant-matrix Newmark (:func:`~randvib.timedomain.newmark`) and steps
+        the coupled system from the first wheel on the span; ``"loop"`` (the reference)
+        steps the coupled system from t = 0.
 
     Returns
     -------
     Crossing
     """
     v = check_speed(speed)
+    if method not in ("auto", "loop"):
+        raise ValueError(f"method: must be 'auto' or 'loop', got {method!r}")
     is_force = isinstance(vehicle, MovingForce)
     if not is_force and not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel or a moving_force, got {vehicle!r}")
@@ -360,12 +369,25 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
     y = np.zeros((nt, m))
     yd = np.zeros((nt, m))
     ydd = np.zeros((nt, m))
-    C, K, F = matrices(0)
-    ydd[0] = np.linalg.solve(Mg, F - C @ yd[0] - K @ y[0])
+    # until the first wheel reaches the span the vehicle and the structure are decoupled and
+    # constant: the vehicle on the rigid approach is integrated by the fast (modal, lfilter)
+    # Newmark with the same beta, gamma, the unloaded structure stays at rest; the coupled,
+    # time-varying system is stepped one solve at a time from there
+    coupled = np.any(Phi != 0.0, axis=(1, 2)) | np.any(dPhi != 0.0, axis=(1, 2))
+    i_on = int(np.argmax(coupled)) if coupled.any() else nt
+    start = 0
+    if n and i_on > 1 and method == "auto":
+        p = xi[:i_on] @ vehicle.Kf.T + xid[:i_on] @ vehicle.Cf.T
+        pre = newmark(vehicle.M, vehicle.C, vehicle.K, p, dt, beta=beta, gamma=gamma)
+        y[:i_on, :n], yd[:i_on, :n], ydd[:i_on, :n] = pre.u, pre.v, pre.a
+        start = i_on - 1
+    else:
+        C, K, F = matrices(0)
+        ydd[0] = np.linalg.solve(Mg, F - C @ yd[0] - K @ y[0])
     a1 = Mg / (beta * dt ** 2)
     a2 = Mg / (beta * dt)
     a3 = (1 / (2 * beta) - 1) * Mg
-    for i in range(nt - 1):
+    for i in range(start, nt - 1):
         C, K, F = matrices(i + 1)
         Khat = K + gamma / (beta * dt) * C + a1
         rhs = (F + a1 @ y[i] + a2 @ yd[i] + a3 @ ydd[i]
