@@ -139,6 +139,18 @@ def test_outputs_and_plots(serial, tmp_path):
     assert len(line.get_xdata()) == 2
 
 
+def test_xarray_dataset_is_indexed_by_the_parameter_values():
+    xr = pytest.importorskip("xarray")
+    res = sweep("quarter_car", {"cs": [5e3, 15e3], "ks": [8e5, 1.0e6, 1.2e6]}, ROAD, 20.0,
+                indices=["body_accel_rms", "dlc.W"], progress=False)
+    ds = res.to_xarray()
+    assert isinstance(ds, xr.Dataset) and dict(ds.sizes) == {"cs": 2, "ks": 3}
+    for row in res.rows:  # every row at its own coordinates
+        here = ds.sel(cs=row["cs"], ks=row["ks"])
+        assert float(here["body_accel_rms"]) == row["body_accel_rms"]
+        assert float(here["dlc.W"]) == row["dlc.W"]
+
+
 def test_bad_sweeps():
     with pytest.raises(ValueError, match="unknown model 'boat'"):
         sweep("boat", GRID, ROAD, 20.0)
