@@ -75,6 +75,7 @@ class AffinePlan:
 
     @property
     def shapes(self) -> list[tuple[int, int]]:
+        """Shapes of the ten matrices, in the order they are concatenated in ``X0``."""
         n, N, p = len(self.dofs), len(self.wheel_names), len(self.outputs)
         return [(n, n)] * 3 + [(n, N)] * 2 + [(p, n)] * 3 + [(p, N)] * 2
 

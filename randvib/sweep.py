@@ -23,6 +23,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from .analysis import analyze
+from .batched import affine_plan, batched_indices
 from .ride import RideIndices
 from .road.coherence import Coherence
 from .road.psd import RoadPSD
@@ -71,8 +72,6 @@ def _evaluate(task) -> list[dict]:
 def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, method, s_in,
                   plan) -> list[dict]:
     if plan is not None:
-        from .batched import batched_indices
-
         table = batched_indices(plan, designs, road, speed, coherence, f, indices,
                                 excitation_spectrum=s_in)
         if table is not None:
@@ -245,8 +244,6 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     s_in = probe_res.excitation
     plan = None
     if method != "reference":
-        from .batched import affine_plan
-
         plan = affine_plan(make, base, designs, indices)
         if plan is None and method == "batched":
             raise ValueError("method: the batched path does not apply to this sweep (a "

@@ -127,3 +127,25 @@ def test_workspace_lends_each_array_to_one_borrower_and_stays_bounded():
     assert len(_workspace._spares) <= _workspace.MAX_ARRAYS
     _workspace.give_back(np.empty(int(_workspace.MAX_BYTES // 8) + 1))  # too big: dropped
     assert all(x.nbytes <= _workspace.MAX_BYTES for x in _workspace._spares.values())
+
+
+def test_undamped_resonance_on_the_grid_is_an_error_not_a_nan():
+    """An undamped mode exactly on a grid point (or a rigid-body mode at 0 Hz) has no finite
+    response there: a clear error, as on the solve path."""
+    asm = rv.vehicle.Assembly("undamped")
+    asm.add_body("mass", mass=1.0)
+    asm.add_tire("W", "mass", k=(2 * np.pi) ** 2)                   # 1 Hz, no damping
+    car = asm.build()
+    with pytest.raises(ValueError, match="singular on the grid"):
+        rv.analyze(car, ISO8608("C"), 10.0, [0.5, 1.0, 2.0], check_grid=False)
+    # a rigid-body mode (no spring to ground), evaluated at 0 Hz
+    one = lambda x: np.array([[[x]]])  # noqa: E731
+    maps = real_modal_maps(one(1.0), one(1.0), one(0.0), one(0.0), one(1.0), one(1.0),
+                           one(0.0), one(0.0), one(0.0), one(0.0))
+    with pytest.raises(ValueError, match="rigid-body mode at 0 Hz"):
+        ResponseEvaluator(np.array([0.0, 1.0]), np.ones((1, 1, 2), complex), 1, 1)(maps)
+    # ... and off 0 Hz it is fine: x per metre of road height through the damper,
+    # i w / (i w - w²)
+    w = np.array([0.5, 1.0])
+    Y = ResponseEvaluator(w, np.ones((1, 1, 2), complex), 1, 1)(maps).view(complex).ravel()
+    np.testing.assert_allclose(Y, 1j * w / (-w ** 2 + 1j * w), rtol=1e-12)

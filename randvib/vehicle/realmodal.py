@@ -125,7 +125,7 @@ def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None
         VRinv = np.linalg.inv(VR)
     except np.linalg.LinAlgError:
         return None
-    # condition number from Frobenius norms (an upper bound of the 2-norm one, times 2n)
+    # condition number from Frobenius norms: >= the 2-norm one, <= 2n times it
     cond = np.linalg.norm(VR, axis=(1, 2)) * np.linalg.norm(VRinv, axis=(1, 2))
     if not np.all(cond < _COND_MAX):
         return None
@@ -144,6 +144,23 @@ def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None
     DaMinv = Da @ Minv
     G = np.concatenate([Ceff, DaMinv @ Kf + Ex, DaMinv @ Cf + Ev], axis=2)
     return RealModalMaps(Q=Q, c0=J11 * J22 - J12 * J21, c1=-(J11 + J22), G=G)
+
+
+def _check_nonsingular(maps: RealModalMaps, w: np.ndarray) -> None:
+    """Raise if a block's ``det_k(i w) = c0 - w² + i c1 w`` vanishes (to round-off) on the
+    grid: an undamped mode on a grid point, or a rigid-body mode at 0 Hz."""
+    c0, c1 = maps.c0, maps.c1
+    w2 = w * w
+    scale = np.abs(c0)[..., None] + w2
+    suspect = np.abs(c1) * w.max() <= 1e-9 * (np.abs(c0) + w2.max())
+    if w[0] == 0.0:
+        suspect |= np.abs(c0) <= 1e-12 * w2.max()
+    if suspect.any():
+        det = np.abs(c0[suspect][:, None] - w2) + np.abs(c1[suspect][:, None]) * w
+        if np.any(det <= 1e-9 * scale[suspect]):
+            raise ValueError(
+                "f: the dynamic stiffness is singular on the grid (an undamped resonance or a "
+                "rigid-body mode at 0 Hz); move the grid off it or add damping")
 
 
 class ResponseEvaluator:
@@ -238,6 +255,7 @@ class ResponseEvaluator:
         inv = self.inv[:B]                                              # 1/det_k(i w)
         np.subtract(maps.c0[:, :, None], (self.w * self.w)[None, None, :], out=inv.real)
         np.multiply(maps.c1[:, :, None], self.w[None, None, :], out=inv.imag)
+        _check_nonsingular(maps, self.w)
         np.reciprocal(inv, out=inv)
         z = Z[:, :m].view(complex).reshape(B, n, 2, T, nf)
         z *= inv[:, :, None, None, :]
