@@ -51,54 +51,57 @@ class FRF:
         return np.abs(self(output, wheel))
 
 
-def modal_factors(vehicle):
-    """Pole–residue factors of the coordinate FRF, or None if the modes are ill-conditioned.
-
-    With ``A = [[0, I], [-M^-1 K, -M^-1 C]] = V diag(lam) V^-1``,
-    ``H_q(w) = V_top diag(1/(i w - lam)) (P + i w R)`` where ``P = W Kf``, ``R = W Cf`` and
-    ``W = (V^-1)[:, n:] M^-1``.
-    """
-    cache = getattr(vehicle, "_modal_cache", None)
-    if not isinstance(cache, dict):
-        cache = vehicle._modal_cache = {}
-    if "factors" in cache:
-        return cache["factors"]
-    n = vehicle.n_dof
-    lam, V = np.linalg.eig(vehicle.state_matrix())
-    if np.linalg.cond(V) > 1e8:
-        result = None
-    else:
-        W = np.linalg.inv(V)[:, n:] @ np.linalg.inv(vehicle.M)
-        result = (lam, V[:n], W @ vehicle.Kf, W @ vehicle.Cf)
-    cache["factors"] = result
-    return result
-
-
 def coordinate_frf(vehicle, f, *, method: str = "auto") -> np.ndarray:
     """``H_q`` (nf, n, N): coordinate response per metre of road height at each wheel.
 
     ``method="solve"`` solves ``[K - w² M + i w C] H = Kf + i w Cf`` for all frequencies at
-    once (stacked LAPACK); ``"modal"`` evaluates the pole–residue form of
-    :func:`modal_factors` (a few matrix products, much faster for many frequencies);
-    ``"auto"`` uses the modal form unless the eigenvectors are ill-conditioned.
+    once (stacked LAPACK); ``"modal"`` evaluates the real modal form
+    (:mod:`randvib.vehicle.realmodal`: two matrix products over all frequencies, much faster
+    for many frequencies); ``"auto"`` uses the modal form unless the eigenvectors are
+    ill-conditioned.
     """
     f = as_frequency_grid(f)
-    if method not in ("auto", "modal", "solve"):
-        raise ValueError(f"method: must be 'auto', 'modal' or 'solve', got {method!r}")
+    _check_method(method)
     if method != "solve":
-        fac = modal_factors(vehicle)
-        if fac is not None:
-            return _modal_eval(fac, f)
-        if method == "modal":
-            raise ValueError("method: the modal form is ill-conditioned for this model")
+        n, N = vehicle.n_dof, len(vehicle.wheels)
+        maps = _cached_maps(vehicle, "coordinates", lambda: (
+            np.eye(n), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, N)), np.zeros((n, N))))
+        H = _modal_frf(vehicle, maps, f, method)
+        if H is not None:
+            return H
     return _solve(vehicle, f)
 
 
-def _modal_eval(fac, f) -> np.ndarray:
-    lam, Vt, P, R = fac
-    iw = 1j * _TWO_PI * f
-    Z = (P[None] + iw[:, None, None] * R[None]) / (iw[:, None] - lam[None, :])[:, :, None]
-    return np.einsum("nr,frj->fnj", Vt, Z, optimize=True)
+def _check_method(method: str) -> None:
+    if method not in ("auto", "modal", "solve"):
+        raise ValueError(f"method: must be 'auto', 'modal' or 'solve', got {method!r}")
+
+
+def _cached_maps(vehicle, key, output_maps):
+    """The real modal form of ``vehicle`` for the output maps ``(Dq, Dv, Da, Ex, Ev)`` that
+    ``output_maps()`` returns, cached on the model under ``key`` (None if ill-conditioned)."""
+    cache = getattr(vehicle, "_modal_cache", None)
+    if not isinstance(cache, dict):
+        cache = vehicle._modal_cache = {}
+    if key not in cache:
+        mats = [vehicle.M, vehicle.C, vehicle.K, vehicle.Kf, vehicle.Cf, *output_maps()]
+        cache[key] = real_modal_maps(*(m[None] for m in mats))
+    return cache[key]
+
+
+def _modal_frf(vehicle, maps, f, method) -> np.ndarray | None:
+    """``H`` (nf, p, N) from the real modal form: the response to a unit height at each wheel
+    (the road factor ``L = I``)."""
+    if maps is None:
+        if method == "modal":
+            raise ValueError("method: the modal form is ill-conditioned for this model")
+        return None
+    N, nf, p = len(vehicle.wheels), f.size, maps.G.shape[1]
+    unit = np.broadcast_to(np.eye(N)[:, :, None], (N, N, nf))
+    Y = np.empty((1, p, 2 * N * nf))
+    with ResponseEvaluator(_TWO_PI * f, unit, vehicle.n_dof, p) as evaluate:
+        evaluate(maps, out=Y)
+    return np.ascontiguousarray(Y[0].view(complex).reshape(p, N, nf).transpose(2, 0, 1))
 
 
 def _solve(vehicle, f) -> np.ndarray:
@@ -118,14 +121,22 @@ def _solve(vehicle, f) -> np.ndarray:
 def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto") -> FRF:
     """FRF of named outputs (default all) of ``vehicle`` on the grid ``f`` [Hz].
 
-    ``method`` as for :func:`coordinate_frf`; the output maps are applied as three matrix
-    products over all frequencies at once.
+    ``method`` as for :func:`coordinate_frf`: the modal form evaluates the outputs directly;
+    after stacked solves the output maps are applied as three matrix products over all
+    frequencies at once.
     """
     f = as_frequency_grid(f)
-    w = _TWO_PI * f
-    Hq = coordinate_frf(vehicle, f, method=method)
+    _check_method(method)
     o = vehicle.outputs
     idx = o.index(outputs)
+    labels = tuple(o.labels[i] for i in idx)
+    units = tuple(o.units[i] for i in idx)
+    if method != "solve":
+        H = _modal_frf(vehicle, real_modal_maps_of(vehicle, outputs), f, method)
+        if H is not None:
+            return FRF(f, H, labels, vehicle.wheel_names, units)
+    w = _TWO_PI * f
+    Hq = _solve(vehicle, f)
     Dq, Dv, Da, Ex, Ev = (m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev))
     nf, n, N = Hq.shape
     Hflat = np.ascontiguousarray(np.moveaxis(Hq, 1, 0)).reshape(n, nf * N)
@@ -135,24 +146,17 @@ def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto
     Ya = (Da @ Hflat).reshape(p, nf, N)
     iw = (1j * w)[None, :, None]
     H = Yq + iw * Yv + iw ** 2 * Ya + Ex[:, None, :] + iw * Ev[:, None, :]
-    H = np.ascontiguousarray(np.moveaxis(H, 0, 1))
-    return FRF(f, H, tuple(o.labels[i] for i in idx), vehicle.wheel_names,
-               tuple(o.units[i] for i in idx))
+    return FRF(f, np.ascontiguousarray(np.moveaxis(H, 0, 1)), labels, vehicle.wheel_names,
+               units)
 
 
 def real_modal_maps_of(vehicle, outputs: Sequence[str] | None = None):
     """The real block-diagonal modal form (:mod:`randvib.vehicle.realmodal`) of the named
     outputs of ``vehicle`` (cached on the model), or None when it is ill-conditioned."""
-    cache = getattr(vehicle, "_modal_cache", None)
-    if not isinstance(cache, dict):
-        cache = vehicle._modal_cache = {}
     o = vehicle.outputs
-    idx = tuple(o.index(outputs))
-    if idx not in cache:
-        mats = [vehicle.M, vehicle.C, vehicle.K, vehicle.Kf, vehicle.Cf]
-        mats += [m[list(idx)] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev)]
-        cache[idx] = real_modal_maps(*(m[None] for m in mats))
-    return cache[idx]
+    idx = list(o.index(outputs))
+    return _cached_maps(vehicle, tuple(idx),
+                        lambda: [m[idx] for m in (o.Dq, o.Dv, o.Da, o.Ex, o.Ev)])
 
 
 def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray | None:
