@@ -83,7 +83,10 @@ def _cmd_sweep(args) -> int:
                 res.plot(index, ax=ax)
                 fig.savefig(tmp / f"{index.replace('.', '_')}.png", dpi=90)
                 plt.close(fig)
-    print(f"{len(res.rows)} designs on {label} at {3.6 * sw['speed']:.0f} km/h -> {out}")
+    kmh = [3.6 * v for v in np.atleast_1d(sw["speed"])]
+    at = f"{kmh[0]:.0f} km/h" if len(kmh) == 1 else f"{len(kmh)} speeds {min(kmh):.0f}–" \
+        f"{max(kmh):.0f} km/h"
+    print(f"{len(res.rows)} designs on {label} at {at} -> {out}")
     best = {i: min(res.rows, key=lambda r, i=i: r[i]) for i in res.indices}
     for i, r in best.items():
         params = ", ".join(f"{p}={r[p]:.6g}" for p in res.parameters)

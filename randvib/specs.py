@@ -39,7 +39,7 @@ file and the key, e.g. ``spec.toml: vehicle.parameters.ks: must be > 0, got -5``
 
     [sweep]                       # for `randvib sweep`
     road = "C"                    # class (or index) of the road to sweep on
-    speed_kmh = 72.0
+    speed_kmh = 72.0              # or a list, [54, 72, 90]: a last grid axis "speed"
     indices = ["seat_accel_rms", "stroke_rms.FL", "dlc.RL"]
     [sweep.parameters]
     csf = [2000.0, 5000.0, 10000.0]
@@ -440,11 +440,16 @@ def _sweep(table, model, roads, err):
         road_idx = int(_number(road, "sweep.road", err, nonneg=True))
         if road_idx >= len(roads):
             err("sweep.road", f"index {road_idx} out of range ({len(roads)} roads)")
-    if "speed" in table:
-        speed = _number(table["speed"], "sweep.speed", err, positive=True)
+    if "speed" in table and "speed_kmh" in table:
+        err("sweep.speed", "give speed (m/s) or speed_kmh, not both")
+    key, scale = ("speed", 1.0) if "speed" in table else ("speed_kmh", 1 / 3.6)
+    raw = table.get(key, 72.0)
+    if isinstance(raw, list):  # a list of speeds: the sweep's last axis
+        if not raw:
+            err(f"sweep.{key}", "must be a number or a non-empty list")
+        speed = [_number(v, f"sweep.{key}", err, positive=True) * scale for v in raw]
     else:
-        speed = _number(table.get("speed_kmh", 72.0), "sweep.speed_kmh", err,
-                        positive=True) / 3.6
+        speed = _number(raw, f"sweep.{key}", err, positive=True) * scale
     indices = table.get("indices", ["weighted_accel_rms"])
     if not isinstance(indices, list) or not indices:
         err("sweep.indices", f"must be a non-empty list, got {indices!r}")

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from ._validate import check_speed
 from .analysis import analyze
 from .batched import affine_plan, batched_indices
 from .ride import RideIndices
@@ -173,7 +174,8 @@ class SweepResult:
 
 
 def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road: RoadPSD,
-          speed: float = 20.0, *, indices: Sequence[str] = ("weighted_accel_rms",),
+          speed: float | Sequence[float] = 20.0, *,
+          indices: Sequence[str] = ("weighted_accel_rms",),
           base: dict | None = None, coherence: Coherence | None = None, f=None,
           executor=None, chunk_size: int | None = None, progress: bool | None = None,
           method: str = "auto") -> SweepResult:
@@ -187,8 +189,10 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     parameters : dict
         ``{name: [values]}`` of the factory's keyword arguments (SI units).
     road : RoadPSD
-    speed : float
-        [m/s].
+    speed : float or sequence of float
+        [m/s]. A sequence adds ``"speed"`` as the last axis of the grid (all speeds share
+        one frequency grid: ``f``, or the first design's default grid at the highest speed,
+        which covers the road's band at every lower one).
     indices : sequence of str
         See :func:`index_value`.
     base : dict, optional
@@ -214,7 +218,16 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     ...                20.0, indices=["body_accel_rms", "dlc.W"], progress=False)
     >>> res.shape
     (2,)
+    >>> by_speed = rv.sweep("quarter_car", {"cs": [5e3, 15e3]}, rv.road.ISO8608("C",
+    ...                     n_min=0.011, n_max=2.83), [10.0, 20.0, 30.0], indices=["dlc.W"],
+    ...                     progress=False)
+    >>> by_speed.parameters, by_speed.shape
+    (['cs', 'speed'], (2, 3))
     """
+    if np.ndim(speed) > 0:
+        return _sweep_speeds(vehicle, parameters, road, speed, indices=indices, base=base,
+                             coherence=coherence, f=f, executor=executor,
+                             chunk_size=chunk_size, progress=progress, method=method)
     if isinstance(vehicle, str) and vehicle not in MODELS:
         raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
     if not parameters:
@@ -270,6 +283,33 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
             "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
     return SweepResult(names, list(indices), rows, values, meta, f)
+
+
+def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence, **kw):
+    """:func:`sweep` with ``"speed"`` as the last grid axis (one sweep per speed)."""
+    if "speed" in parameters:
+        raise ValueError("parameters: 'speed' is the speed axis; pass the speeds as speed=")
+    speeds = [float(v) for v in speeds]
+    if not speeds:
+        raise ValueError("speed: give at least one speed")
+    for v in speeds:
+        check_speed(v)
+    if f is None:  # one grid for all: the default at the highest speed covers every band
+        make = MODELS.get(vehicle) if isinstance(vehicle, str) else vehicle
+        if make is None:
+            raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
+        first = {k: float(vals[0]) for k, vals in parameters.items() if len(vals)}
+        f = analyze(make(**{**(base or {}), **first}), road, max(speeds), None,
+                    coherence=coherence, check_grid=False).f
+    parts = [sweep(vehicle, parameters, road, v, f=f, base=base, coherence=coherence, **kw)
+             for v in speeds]
+    names, indices = parts[0].parameters, parts[0].indices
+    rows = [{**{p: part.rows[d][p] for p in names}, "speed": v,
+             **{i: part.rows[d][i] for i in indices}}
+            for d in range(len(parts[0].rows)) for v, part in zip(speeds, parts, strict=True)]
+    meta = {**parts[0].meta, "speed": speeds}
+    return SweepResult([*names, "speed"], indices, rows, {**parts[0].values, "speed": speeds},
+                       meta, f)
 
 
 class _NoBar:

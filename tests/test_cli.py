@@ -96,6 +96,22 @@ def test_sweep_command(tmp_path, capsys):
     assert (tmp_path / "mine" / "notes.txt").read_text() == "keep"
 
 
+def test_sweep_command_over_speeds(tmp_path, capsys):
+    """``speed_kmh = [...]`` adds the speed axis: 2 dampers x 3 speeds, a contour plot."""
+    spec = tmp_path / "s.toml"
+    spec.write_text(GOOD + "\n[sweep]\nindices = ['dlc.W']\nspeed_kmh = [36, 72, 108]\n"
+                           "[sweep.parameters]\ncs = [5e3, 15e3]\n")
+    assert main(["sweep", str(spec), "-o", str(tmp_path / "sw")]) == 0
+    assert "6 designs on class C at 3 speeds 36–108 km/h" in capsys.readouterr().out
+    lines = (tmp_path / "sw" / "sweep.csv").read_text().splitlines()
+    assert lines[0] == "cs,speed,dlc.W" and len(lines) == 7
+    # the API at 108 km/h on its own default grid (another design's: agrees to 1e-3)
+    api = rv.ride_indices(rv.vehicles.quarter_car(cs=15e3),
+                          rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 30.0)
+    assert float(lines[-1].split(",")[2]) == pytest.approx(api.dlc["W"], rel=1e-3)
+    assert (tmp_path / "sw" / "dlc_W.png").exists()
+
+
 def test_models_lists_every_model(capsys):
     assert main(["models"]) == 0
     out = capsys.readouterr().out

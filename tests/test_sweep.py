@@ -151,6 +151,31 @@ def test_xarray_dataset_is_indexed_by_the_parameter_values():
         assert float(here["dlc.W"]) == row["dlc.W"]
 
 
+def test_speed_axis_equals_one_sweep_per_speed():
+    """A list of speeds is the grid's last axis; each slice equals a sweep at that speed on
+    the same grid (the default grid at the highest speed)."""
+    speeds = [12.0, 25.0, 33.0]
+    grid = {"csf": [3e3, 12e3], "ksr": [3.5e6, 5e6]}
+    kw = dict(indices=["max.dlc", "weighted_accel_rms"], coherence=rv.road.Isotropic(),
+              progress=False)
+    both = sweep("full_car", grid, ROAD, speeds, **kw)
+    assert both.parameters == ["csf", "ksr", "speed"] and both.shape == (2, 2, 3)
+    for k, v in enumerate(speeds):
+        one = sweep("full_car", grid, ROAD, v, f=both.f, **kw)
+        np.testing.assert_allclose(both.array("max.dlc")[:, :, k], one.array("max.dlc"),
+                                   rtol=1e-12)
+        np.testing.assert_allclose(both.array("weighted_accel_rms")[:, :, k],
+                                   one.array("weighted_accel_rms"), rtol=1e-12)
+    # the grid covers the road's band at the highest speed: n_max v = 2.83 x 33 m/s
+    assert both.f[-1] >= 2.83 * 33.0
+    assert both.rows[1]["speed"] == 25.0 and both.meta["speed"] == speeds
+    assert both.to_csv().splitlines()[0] == "csf,ksr,speed,max.dlc,weighted_accel_rms"
+    with pytest.raises(ValueError, match="'speed' is the speed axis"):
+        sweep("quarter_car", {"speed": [1.0]}, ROAD, [10.0, 20.0], progress=False)
+    with pytest.raises(ValueError, match="speed"):
+        sweep("quarter_car", {"cs": [5e3]}, ROAD, [10.0, -1.0], progress=False)
+
+
 def test_bad_sweeps():
     with pytest.raises(ValueError, match="unknown model 'boat'"):
         sweep("boat", GRID, ROAD, 20.0)
