@@ -30,9 +30,11 @@ from .ride import damage_factor, liftoff_probability, weighting
 from .road.excitation import excitation
 from .spectra import Spectrum
 from .vehicle.assembly import G_ACCEL
+from .vehicle.frf import half_power_points
 from .vehicle.realmodal import ResponseEvaluator, real_modal_maps
 
-__all__ = ["AffinePlan", "affine_plan", "batched_indices"]
+__all__ = ["AffinePlan", "BatchedIndices", "affine_plan", "batched_indices", "block_modes",
+           "worst_resolution"]
 
 _TWO_PI = 2.0 * np.pi
 _SCALARS = {"body_accel_rms": "body.accel", "pitch_accel_rms": "body.pitch_accel",
@@ -89,6 +91,46 @@ class AffinePlan:
             out.append(X[:, start:start + size].reshape(len(values), *shape))
             start += size
         return out
+
+
+@dataclass(frozen=True)
+class BatchedIndices:
+    """Indices of every design of a batch, and how well the grid resolves their modes.
+
+    Attributes
+    ----------
+    values : dict of ndarray
+        ``{index: values (designs,)}``.
+    resolution : ndarray of int, (designs,)
+        Fewest grid points across a half-power band of the design's under-damped modes in
+        the grid (-1: none there).
+    worst_mode : ndarray, (designs, 2)
+        Frequency [Hz] and damping ratio of that mode.
+    """
+
+    values: dict[str, np.ndarray]
+    resolution: np.ndarray
+    worst_mode: np.ndarray
+
+
+def block_modes(c0: np.ndarray, c1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Natural frequency [Hz] and damping ratio of the 2x2 blocks ``s² + c1 s + c0`` of the
+    real modal form; ``zeta = inf`` for blocks of two real (overdamped) eigenvalues."""
+    under = c1 * c1 < 4.0 * c0
+    wn = np.sqrt(np.where(under, c0, 1.0))
+    return wn / _TWO_PI, np.where(under, c1 / (2.0 * wn), np.inf)
+
+
+def worst_resolution(fn: np.ndarray, zeta: np.ndarray, f: np.ndarray):
+    """Per design (rows of ``fn``, ``zeta``): the fewest grid points across a half-power band
+    (-1 if no under-damped mode lies in the grid) and that mode's (fn, zeta)."""
+    counts = half_power_points(fn, zeta, f)
+    big = np.iinfo(counts.dtype).max
+    masked = np.where(counts < 0, big, counts)
+    j = np.argmin(masked, axis=1)
+    rows = np.arange(len(fn))
+    fewest = masked[rows, j]
+    return np.where(fewest == big, -1, fewest), np.stack([fn[rows, j], zeta[rows, j]], axis=1)
 
 
 def _flat(model, out_idx) -> np.ndarray:
@@ -190,7 +232,7 @@ def _field_arrays(plan: AffinePlan, field: str, rms, aw, P0, speed: float):
 
 def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: float, coherence,
                     f, indices: Sequence[str], *, chunk: int | None = None,
-                    excitation_spectrum: Spectrum | None = None) -> dict[str, np.ndarray] | None:
+                    excitation_spectrum: Spectrum | None = None) -> BatchedIndices | None:
     """Ride indices (named as for :func:`randvib.sweep.index_value`) of every design.
 
     Parameters
@@ -210,9 +252,9 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
 
     Returns
     -------
-    dict of ndarray or None
-        ``{index: values (len(designs),)}``; None if some chunk's modes do not pair into
-        well-conditioned real blocks (evaluate those designs by the reference path).
+    BatchedIndices or None
+        None if some chunk's modes do not pair into well-conditioned real blocks (evaluate
+        those designs by the reference path).
     """
     f = np.asarray(f, dtype=float)
     w = _TWO_PI * f
@@ -239,6 +281,8 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
     heave = np.array([d.endswith(".z") for d in plan.dofs], dtype=float)
     values = np.array([[d[k] for k in plan.names] for d in designs], dtype=float)
     table = {name: np.empty(len(designs)) for name in indices}
+    resolution = np.empty(len(designs), dtype=int)
+    worst_mode = np.empty((len(designs), 2))
     with ResponseEvaluator(w, L, n, p, chunk) as evaluator:
         for start in range(0, len(designs), chunk):
             M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev = plan.matrices(values[start:start + chunk])
@@ -246,6 +290,8 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
             maps = real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev)
             if maps is None:
                 return None
+            resolution[start:start + B], worst_mode[start:start + B] = worst_resolution(
+                *block_modes(maps.c0, maps.c1), f)
             Y = evaluator(maps)                                             # (B, p, 2 T nf)
             rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
             aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
@@ -264,4 +310,4 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
                 elif isinstance(val, dict):
                     val = val[key]
                 table[name][start:start + B] = val
-    return table
+    return BatchedIndices(table, resolution, worst_mode)

@@ -16,6 +16,7 @@ import itertools
 import json
 import multiprocessing
 import os
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -24,11 +25,12 @@ from threadpoolctl import threadpool_limits
 
 from ._validate import check_speed
 from .analysis import analyze
-from .batched import affine_plan, batched_indices
+from .batched import affine_plan, batched_indices, worst_resolution
 from .ride import RideIndices
 from .road.coherence import Coherence
 from .road.psd import RoadPSD
 from .vehicle.library import MODELS
+from .warnings import GridResolutionWarning
 
 __all__ = ["SweepResult", "index_value", "sweep"]
 
@@ -54,7 +56,7 @@ def index_value(ri: RideIndices, name: str) -> float:
     return float(val)
 
 
-def _evaluate(task) -> list[dict]:
+def _evaluate(task) -> tuple[list[dict], dict]:
     """Worker: evaluate a chunk of designs (module level so that it pickles).
 
     With an affine ``plan`` the chunk is evaluated by the batched fast path
@@ -71,25 +73,64 @@ def _evaluate(task) -> list[dict]:
 
 
 def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, method, s_in,
-                  plan) -> list[dict]:
+                  plan) -> tuple[list[dict], dict]:
     if plan is not None:
         table = batched_indices(plan, designs, road, speed, coherence, f, indices,
                                 excitation_spectrum=s_in)
         if table is not None:
-            columns = [table[name].tolist() for name in indices]
-            return [{**params, **dict(zip(indices, vals, strict=True))}
+            columns = [table.values[name].tolist() for name in indices]
+            rows = [{**params, **dict(zip(indices, vals, strict=True))}
                     for params, *vals in zip(designs, *columns, strict=True)]
+            return rows, _under_resolved(designs, table.resolution, table.worst_mode)
         if method == "batched":
             raise ValueError("method: the batched path does not apply to this sweep "
                              "(its modes do not form well-conditioned real blocks)")
     make = MODELS[factory] if isinstance(factory, str) else factory
-    rows = []
+    rows, fn, zeta = [], [], []
     for params in designs:
         vehicle = make(**{**base, **params})
         res = analyze(vehicle, road, speed, f, coherence=coherence, check_grid=False)
         ri = RideIndices.from_analysis(res)
         rows.append({**params, **{name: index_value(ri, name) for name in indices}})
-    return rows
+        modes = vehicle.modes()
+        fn.append(modes.frequency_hz)
+        zeta.append(modes.damping_ratio)
+    if len({len(x) for x in fn}) == 1:
+        fewest, worst = worst_resolution(np.array(fn), np.array(zeta), f)
+    else:  # (a factory whose designs differ in their number of modes)
+        pairs = [worst_resolution(a[None], b[None], f) for a, b in zip(fn, zeta, strict=True)]
+        fewest = np.concatenate([p[0] for p in pairs])
+        worst = np.concatenate([p[1] for p in pairs])
+    return rows, _under_resolved(designs, fewest, worst)
+
+
+_MIN_POINTS = 5
+
+
+def _under_resolved(designs, fewest, worst) -> dict:
+    """How many designs have a mode with fewer than 5 points across its half-power band,
+    and the worst of them (its count, mode and design)."""
+    bad = np.flatnonzero((fewest >= 0) & (fewest < _MIN_POINTS))
+    if not bad.size:
+        return {"designs": 0}
+    k = bad[np.argmin(fewest[bad])]
+    return {"designs": int(bad.size), "points": int(fewest[k]), "fn": float(worst[k, 0]),
+            "zeta": float(worst[k, 1]), "design": dict(designs[k])}
+
+
+def _warn_under_resolved(reports, n_designs: int) -> None:
+    flagged = [r for r in reports if r["designs"]]
+    if not flagged:
+        return
+    worst = min(flagged, key=lambda r: r["points"])
+    total = sum(r["designs"] for r in flagged)
+    design = ", ".join(f"{k}={v:.6g}" for k, v in worst["design"].items())
+    warnings.warn(
+        f"f: {total} of {n_designs} designs have a mode with fewer than {_MIN_POINTS} grid "
+        f"points across its half-power band (worst: {worst['points']} points at "
+        f"{worst['fn']:.4g} Hz, zeta={worst['zeta']:.3g}, for {design}); their indices depend "
+        "on the grid: pass a finer f (e.g. the default grid of the most lightly damped design)",
+        GridResolutionWarning, stacklevel=3)
 
 
 @dataclass
@@ -268,18 +309,24 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
               blas_threads) for c in chunks]
     bar = _bar(len(designs), progress)
     rows: list[dict] = []
+    resolution = []
     try:
         if executor is None:
             for t in tasks:
-                rows += _evaluate(t)
+                part, report = _evaluate(t)
+                rows += part
+                resolution.append(report)
                 bar.update(len(t[2]))
         else:
             futures = [executor.submit(_evaluate, t) for t in tasks]
             for fut, t in zip(futures, tasks, strict=True):
-                rows += fut.result()
+                part, report = fut.result()
+                rows += part
+                resolution.append(report)
                 bar.update(len(t[2]))
     finally:
         bar.close()
+    _warn_under_resolved(resolution, len(designs))
     meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
             "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
     return SweepResult(names, list(indices), rows, values, meta, f)

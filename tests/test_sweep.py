@@ -176,6 +176,19 @@ def test_speed_axis_equals_one_sweep_per_speed():
         sweep("quarter_car", {"cs": [5e3]}, ROAD, [10.0, -1.0], progress=False)
 
 
+@pytest.mark.parametrize("method", ["batched", "reference"])
+def test_designs_whose_modes_the_grid_misses_are_reported_once(method):
+    """cs = 300 N s/m leaves the body mode at zeta = 0.0037: a 400-point grid over 0.05–80 Hz
+    puts no point in its half-power band; one warning names the count and the worst design."""
+    f = np.geomspace(0.05, 80.0, 400)
+    with pytest.warns(rv.warnings.GridResolutionWarning) as record:
+        sweep("quarter_car", {"cs": [15e3, 300.0, 1000.0]}, ROAD, 20.0, f=f,
+              indices=["dlc.W"], progress=False, method=method)
+    (msg,) = [str(w.message) for w in record]
+    assert msg.startswith("f: 2 of 3 designs have a mode with fewer than 5 grid points")
+    assert "worst: 0 points at 1.887 Hz, zeta=0.0037, for cs=300" in msg
+
+
 def test_bad_sweeps():
     with pytest.raises(ValueError, match="unknown model 'boat'"):
         sweep("boat", GRID, ROAD, 20.0)

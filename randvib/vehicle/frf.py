@@ -16,7 +16,7 @@ from .._validate import as_frequency_grid
 from ..warnings import GridResolutionWarning
 from .realmodal import ResponseEvaluator, real_modal_maps
 
-__all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf"]
+__all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf", "half_power_points"]
 
 _TWO_PI = 2.0 * np.pi
 
@@ -177,6 +177,20 @@ def modal_response_factor(vehicle, f, input_factor, outputs=None) -> np.ndarray 
     return Y[0].view(complex).reshape(p, T, nf)
 
 
+def half_power_points(fn, zeta, f) -> np.ndarray:
+    """Number of grid points ``f`` inside each half-power band ``fn (1 +- zeta)``.
+
+    ``fn`` [Hz] and ``zeta`` are arrays of one shape (modes, or designs x modes); the count is
+    -1 where the mode is not under-damped (``zeta >= 1``) or lies outside the grid.
+    """
+    fn, zeta = np.asarray(fn, dtype=float), np.asarray(zeta, dtype=float)
+    f = np.asarray(f, dtype=float)
+    lo, hi = fn * (1.0 - zeta), fn * (1.0 + zeta)
+    count = np.searchsorted(f, hi, side="right") - np.searchsorted(f, lo, side="left")
+    relevant = (zeta < 1.0) & (fn >= f[0]) & (fn <= f[-1])
+    return np.where(relevant, count, -1)
+
+
 def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:
     """Warn for every mode inside the grid whose half-power band holds < ``min_points``.
 
@@ -186,14 +200,12 @@ def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 
     """
     f = np.asarray(f, dtype=float)
     modes = vehicle.modes()
+    counts = half_power_points(modes.frequency_hz, modes.damping_ratio, f)
     messages = []
-    for fn, zeta, dom in zip(modes.frequency_hz, modes.damping_ratio, modes.dominant,
-                             strict=True):
-        if zeta >= 1.0 or not (f[0] <= fn <= f[-1]):
-            continue
-        lo, hi = fn * (1.0 - zeta), fn * (1.0 + zeta)
-        count = int(np.count_nonzero((f >= lo) & (f <= hi)))
-        if count < min_points:
+    for fn, zeta, dom, count in zip(modes.frequency_hz, modes.damping_ratio, modes.dominant,
+                                    counts, strict=True):
+        if 0 <= count < min_points:
+            lo, hi = fn * (1.0 - zeta), fn * (1.0 + zeta)
             msg = (f"f: the grid has {count} point(s) across the half-power band "
                    f"{lo:.4g}–{hi:.4g} Hz of the {fn:.4g} Hz mode ({dom}, zeta={zeta:.3g}); "
                    f"use at least {min_points} (e.g. a finer or geometric grid)")
