@@ -276,10 +276,10 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
     exit_time : float
         Extra time after the last wheel leaves the bridge [s].
     method : {"auto", "loop"}
-        ``"auto"`` integrates the rigid approach, where vehicle and structure are decoupled,
-        by the fast constant-matrix Newmark (:func:`~randvib.timedomain.newmark`) and steps
-        the coupled system from the first wheel on the span; ``"loop"`` (the reference)
-        steps the coupled system from t = 0.
+        ``"auto"`` integrates the rigid approach and exit, where vehicle and structure are
+        decoupled, by the fast constant-matrix Newmark (:func:`~randvib.timedomain.newmark`)
+        and steps the coupled system while wheels are on the span; ``"loop"`` (the
+        reference) steps the coupled system throughout.
 
     Returns
     -------
@@ -369,14 +369,17 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
     y = np.zeros((nt, m))
     yd = np.zeros((nt, m))
     ydd = np.zeros((nt, m))
-    # until the first wheel reaches the span the vehicle and the structure are decoupled and
-    # constant: the vehicle on the rigid approach is integrated by the fast (modal, lfilter)
-    # Newmark with the same beta, gamma, the unloaded structure stays at rest; the coupled,
-    # time-varying system is stepped one solve at a time from there
+    # until the first wheel reaches the span, and after the last has left it, the vehicle and
+    # the structure are decoupled and constant: those stretches are integrated by the fast
+    # (modal, lfilter) Newmark with the same beta, gamma (the unloaded structure at rest
+    # before, in free vibration after); the coupled, time-varying system is stepped one
+    # solve at a time while wheels are on the span
     coupled = np.any(Phi != 0.0, axis=(1, 2)) | np.any(dPhi != 0.0, axis=(1, 2))
-    i_on = int(np.argmax(coupled)) if coupled.any() else nt
+    on = np.flatnonzero(coupled)
+    i_on, i_off = (int(on[0]), int(on[-1]) + 1) if on.size else (nt, nt)
+    fast = bool(n) and method == "auto"
     start = 0
-    if n and i_on > 1 and method == "auto":
+    if fast and i_on > 1:
         p = xi[:i_on] @ vehicle.Kf.T + xid[:i_on] @ vehicle.Cf.T
         pre = newmark(vehicle.M, vehicle.C, vehicle.K, p, dt, beta=beta, gamma=gamma)
         y[:i_on, :n], yd[:i_on, :n], ydd[:i_on, :n] = pre.u, pre.v, pre.a
@@ -387,7 +390,8 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
     a1 = Mg / (beta * dt ** 2)
     a2 = Mg / (beta * dt)
     a3 = (1 / (2 * beta) - 1) * Mg
-    for i in range(start, nt - 1):
+    stop = min(i_off, nt - 1) if fast else nt - 1
+    for i in range(start, stop):
         C, K, F = matrices(i + 1)
         Khat = K + gamma / (beta * dt) * C + a1
         rhs = (F + a1 @ y[i] + a2 @ yd[i] + a3 @ ydd[i]
@@ -397,6 +401,11 @@ def cross(vehicle, structure, speed: float, dt: float | None = None, road: RoadP
         ydd[i + 1] = ((y[i + 1] - y[i]) / (beta * dt ** 2) - yd[i] / (beta * dt)
                       - (1 / (2 * beta) - 1) * ydd[i])
         yd[i + 1] = yd[i] + dt * ((1 - gamma) * ydd[i] + gamma * ydd[i + 1])
+    if stop < nt - 1:  # off the span again: vehicle on the rigid exit, structure free
+        p = np.zeros((nt - stop, m))
+        p[:, :n] = xi[stop:] @ vehicle.Kf.T + xid[stop:] @ vehicle.Cf.T
+        post = newmark(Mg, Cg0, Kg0, p, dt, beta=beta, gamma=gamma, u0=y[stop], v0=yd[stop])
+        y[stop:], yd[stop:], ydd[stop:] = post.u, post.v, post.a
     a, ad = y[:, n:], yd[:, n:]
     wc = np.einsum("tkj,tk->tj", Phi, a)
     wcd = np.einsum("tkj,tk->tj", Phi, ad) + v * np.einsum("tkj,tk->tj", dPhi, a)
