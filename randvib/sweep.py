@@ -113,7 +113,7 @@ def _under_resolved(designs, fewest, worst) -> dict:
     bad = np.flatnonzero((fewest >= 0) & (fewest < _MIN_POINTS))
     if not bad.size:
         return {"designs": 0}
-    k = bad[np.argmin(fewest[bad])]
+    k = bad[np.lexsort((worst[bad, 1], fewest[bad]))[0]]   # fewest points, then least damped
     return {"designs": int(bad.size), "points": int(fewest[k]), "fn": float(worst[k, 0]),
             "zeta": float(worst[k, 1]), "design": dict(designs[k])}
 
@@ -122,7 +122,7 @@ def _warn_under_resolved(reports, n_designs: int) -> None:
     flagged = [r for r in reports if r["designs"]]
     if not flagged:
         return
-    worst = min(flagged, key=lambda r: r["points"])
+    worst = min(flagged, key=lambda r: (r["points"], r["zeta"]))
     total = sum(r["designs"] for r in flagged)
     design = ", ".join(f"{k}={v:.6g}" for k, v in worst["design"].items())
     warnings.warn(
