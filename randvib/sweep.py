@@ -265,10 +265,19 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     >>> by_speed.parameters, by_speed.shape
     (['cs', 'speed'], (2, 3))
     """
+    kw = dict(indices=indices, base=base, coherence=coherence, f=f, executor=executor,
+              chunk_size=chunk_size, progress=progress, method=method)
     if np.ndim(speed) > 0:
-        return _sweep_speeds(vehicle, parameters, road, speed, indices=indices, base=base,
-                             coherence=coherence, f=f, executor=executor,
-                             chunk_size=chunk_size, progress=progress, method=method)
+        result, reports = _sweep_speeds(vehicle, parameters, road, speed, **kw)
+    else:
+        result, reports = _sweep_grid(vehicle, parameters, road, speed, **kw)
+    _warn_under_resolved(reports, len(result.rows))
+    return result
+
+
+def _sweep_grid(vehicle, parameters, road, speed, *, indices, base, coherence, f, executor,
+                chunk_size, progress, method) -> tuple[SweepResult, list[dict]]:
+    """:func:`sweep` at one speed: the table and the grid-resolution reports of its tasks."""
     if isinstance(vehicle, str) and vehicle not in MODELS:
         raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
     if not parameters:
@@ -326,14 +335,14 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
                 bar.update(len(t[2]))
     finally:
         bar.close()
-    _warn_under_resolved(resolution, len(designs))
     meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
             "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
-    return SweepResult(names, list(indices), rows, values, meta, f)
+    return SweepResult(names, list(indices), rows, values, meta, f), resolution
 
 
-def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence, **kw):
-    """:func:`sweep` with ``"speed"`` as the last grid axis (one sweep per speed)."""
+def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence,
+                  **kw) -> tuple[SweepResult, list[dict]]:
+    """:func:`sweep` with ``"speed"`` as the last grid axis (one grid sweep per speed)."""
     if "speed" in parameters:
         raise ValueError("parameters: 'speed' is the speed axis; pass the speeds as speed=")
     speeds = [float(v) for v in speeds]
@@ -348,15 +357,17 @@ def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence, **kw
         first = {k: float(vals[0]) for k, vals in parameters.items() if len(vals)}
         f = analyze(make(**{**(base or {}), **first}), road, max(speeds), None,
                     coherence=coherence, check_grid=False).f
-    parts = [sweep(vehicle, parameters, road, v, f=f, base=base, coherence=coherence, **kw)
-             for v in speeds]
+    runs = [_sweep_grid(vehicle, parameters, road, v, f=f, base=base, coherence=coherence,
+                        **kw) for v in speeds]
+    parts = [part for part, _ in runs]
     names, indices = parts[0].parameters, parts[0].indices
     rows = [{**{p: part.rows[d][p] for p in names}, "speed": v,
              **{i: part.rows[d][i] for i in indices}}
             for d in range(len(parts[0].rows)) for v, part in zip(speeds, parts, strict=True)]
     meta = {**parts[0].meta, "speed": speeds}
+    reports = [r for _, part_reports in runs for r in part_reports]
     return SweepResult([*names, "speed"], indices, rows, {**parts[0].values, "speed": speeds},
-                       meta, f)
+                       meta, f), reports
 
 
 class _NoBar:

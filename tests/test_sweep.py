@@ -187,6 +187,13 @@ def test_designs_whose_modes_the_grid_misses_are_reported_once(method):
     (msg,) = [str(w.message) for w in record]
     assert msg.startswith("f: 2 of 3 designs have a mode with fewer than 5 grid points")
     assert "worst: 0 points at 1.887 Hz, zeta=0.0037, for cs=300" in msg
+    assert record[0].filename == __file__           # it points at the caller's line
+    # over several speeds: still one warning, counting every (design, speed)
+    with pytest.warns(rv.warnings.GridResolutionWarning) as record:
+        sweep("quarter_car", {"cs": [15e3, 300.0, 1000.0]}, ROAD, [15.0, 25.0], f=f,
+              indices=["dlc.W"], progress=False, method=method)
+    (msg,) = [str(w.message) for w in record]
+    assert msg.startswith("f: 4 of 6 designs") and record[0].filename == __file__
 
 
 def test_bad_sweeps():
