@@ -133,6 +133,14 @@ def worst_resolution(fn: np.ndarray, zeta: np.ndarray, f: np.ndarray):
     return np.where(fewest == big, -1, fewest), np.stack([fn[rows, j], zeta[rows, j]], axis=1)
 
 
+def _static_loads(M, K, Kf, heave) -> np.ndarray:
+    """Static wheel loads [N] (B, N) of the assembly's statics: ``K q_s = -g m`` with the body
+    masses (the diagonal of M) on the heave coordinates ``heave`` (n,), ``P0 = -Kf^T q_s``."""
+    Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
+    qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
+    return -np.einsum("bnj,bn->bj", Kf, qs)
+
+
 def _flat(model, out_idx) -> np.ndarray:
     o = model.outputs
     return np.concatenate([getattr(model, k).ravel() for k in _MATRICES]
@@ -197,11 +205,17 @@ def affine_plan(factory: Callable, base: dict, designs: Sequence[dict],
     origin = np.array([d0[p] for p in names], dtype=float)
     plan = AffinePlan(names, origin, X0, np.array(slopes), outs, m0.name, m0.dofs,
                       m0.wheel_names, pos0)
-    for d in {id(x): x for x in (designs[len(designs) // 2], designs[-1])}.values():
+    heave = np.array([d.endswith(".z") for d in m0.dofs], dtype=float)
+    for d in {id(x): x for x in (d0, designs[len(designs) // 2], designs[-1])}.values():
         m = factory(**{**base, **d})
         pred = plan.X0 + (np.array([d[p] for p in names]) - origin) @ plan.S
         if not same_layout(m) or \
                 np.abs(pred - _flat(m, idx)).max() > 1e-10 * max(np.abs(pred).max(), 1.0):
+            return None
+        # the statics this path uses must be the model's (true for assembled models)
+        P0 = _static_loads(m.M[None], m.K[None], m.Kf[None], heave)[0]
+        ref = np.array([m.static_loads[w] for w in m.wheel_names])
+        if np.abs(P0 - ref).max() > 1e-9 * np.abs(ref).max():
             return None
     return plan
 
@@ -295,10 +309,7 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
             Y = evaluator(maps)                                             # (B, p, 2 T nf)
             rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
             aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
-            # statics: K q_s = -g m on the heave coordinates, P0 = -Kf^T q_s
-            Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
-            qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
-            P0 = -np.einsum("bnj,bn->bj", Kf, qs)                           # (B, N)
+            P0 = _static_loads(M, K, Kf, heave)                             # (B, N)
             cache: dict[str, object] = {}
             for name in indices:
                 field, _, key = name.removeprefix("max.").partition(".")

@@ -1,5 +1,6 @@
 """Sweeps: identical tables serially, on a process pool and on a Dask LocalCluster."""
 
+import dataclasses
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -112,6 +113,26 @@ def test_batched_path_equals_reference_path(model, grid, indices):
     for ra, rb in zip(fast.rows, ref.rows, strict=True):
         for k in indices:
             assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
+
+
+def preloaded_quarter_car(cs=15e3):
+    """A quarter car whose wheel carries twice its spring-network static load (a factory at
+    module level, so that it pickles)."""
+    car = rv.vehicles.quarter_car(cs=cs)
+    wheels = [dataclasses.replace(w, static_load=2.0 * w.static_load) for w in car.wheels]
+    return rv.vehicle.VehicleModel(name="preloaded", dofs=car.dofs, M=car.M, C=car.C, K=car.K,
+                                   Kf=car.Kf, Cf=car.Cf, wheels=wheels, outputs=car.outputs)
+
+
+def test_batched_path_declines_models_whose_static_loads_it_cannot_reproduce():
+    """The batched statics are the assembly's (K q_s = -g m); a model that carries other
+    static loads is evaluated design by design, so its DLC uses its own P0."""
+    kw = dict(indices=["dlc.W"], progress=False)
+    with pytest.raises(ValueError, match="batched path does not apply"):
+        sweep(preloaded_quarter_car, {"cs": [5e3, 15e3]}, ROAD, 20.0, method="batched", **kw)
+    auto = sweep(preloaded_quarter_car, {"cs": [5e3, 15e3]}, ROAD, 20.0, **kw)
+    ri = rv.ride_indices(preloaded_quarter_car(cs=15e3), ROAD, 20.0, f=auto.f)
+    assert auto.rows[1]["dlc.W"] == pytest.approx(ri.dlc["W"], rel=1e-12)
 
 
 def test_batched_method_refuses_a_non_affine_sweep():
