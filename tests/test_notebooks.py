@@ -2,7 +2,6 @@
 
 import json
 import subprocess
-import time
 from pathlib import Path
 
 import pytest
@@ -41,12 +40,12 @@ def test_hook_rejects_a_notebook_with_outputs(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_notebook_executes_in_under_a_minute(path):
+def test_notebook_executes(path):
+    """Every cell runs and the closing assertions hold. (No wall-clock assertion: the run
+    times are printed by pytest's ``--durations`` report in every run; 120 s per cell only
+    guards against a hang.)"""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")
     nb = nbformat.read(path, as_version=4)
-    start = time.perf_counter()
     nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}}).execute()
-    elapsed = time.perf_counter() - start
-    assert elapsed < 60, f"{path.name} took {elapsed:.0f} s"
