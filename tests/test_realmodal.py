@@ -149,3 +149,21 @@ def test_undamped_resonance_on_the_grid_is_an_error_not_a_nan():
     w = np.array([0.5, 1.0])
     Y = ResponseEvaluator(w, np.ones((1, 1, 2), complex), 1, 1)(maps).view(complex).ravel()
     np.testing.assert_allclose(Y, 1j * w / (-w ** 2 + 1j * w), rtol=1e-12)
+
+
+def test_threads_sharing_the_work_array_pool_get_the_serial_results():
+    """Concurrent analyses borrow from one pool; each must see only its own work arrays."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    car = rv.vehicles.full_car()
+    roads = [ISO8608(c) for c in "ABCDEFGH"] * 3
+
+    def seat_psd(road):
+        res = rv.analyze(car, road, 20.0, F, coherence=Isotropic(), check_grid=False)
+        return res.psd("seat.accel")
+
+    serial = [seat_psd(r) for r in roads]
+    with ThreadPoolExecutor(4) as pool:
+        threaded = list(pool.map(seat_psd, roads))
+    for a, b in zip(threaded, serial, strict=True):
+        np.testing.assert_array_equal(a, b)
