@@ -153,7 +153,7 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
         f = as_frequency_grid(f)
     coherence = FullyCorrelated() if coherence is None else coherence
     if check_grid:
-        check_grid_resolution(vehicle, f, stacklevel=3)
+        check_grid_resolution(vehicle, f)
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
     Y = modal_response_factor(vehicle, f, S_in._lowrank, outputs)
     if Y is not None:

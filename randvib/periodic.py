@@ -10,7 +10,6 @@ variances add to the random ones in :func:`randvib.ride.ride_indices` (``joints=
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -94,9 +93,9 @@ def periodic_response(vehicle: VehicleModel, joints: Joints, speed: float, *,
         share = p[top:].sum(axis=0) / np.maximum(p.sum(axis=0), 1e-300)
         bad = [H.outputs[i] for i in np.flatnonzero(share > 0.01)]
         if bad:
-            warnings.warn(
+            warn(
                 f"periodic_response: the top 10 % of lines below f_max = {f_max:.4g} Hz still "
                 f"carry more than 1 % of the variance of {bad[:4]}{'...' if len(bad) > 4 else ''}"
                 "; the joint spectrum decays too slowly for these outputs (raise f_max, or use "
-                "a smoother joint shape)", VarianceTruncationWarning, stacklevel=2)
+                "a smoother joint shape)", VarianceTruncationWarning)
     return lines

@@ -7,13 +7,12 @@ time dependence ``e^{+i omega t}``. The variance of signal ``a`` is ``integral_0
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Iterable, Sequence
 
 import numpy as np
 
 from ._validate import as_frequency_grid, check_finite_array
-from .warnings import VarianceTruncationWarning
+from .warnings import VarianceTruncationWarning, warn
 
 __all__ = ["Spectrum"]
 
@@ -372,7 +371,7 @@ class Spectrum:
         else:
             msg = (f"{label}: the frequency grid {grid} leaves about "
                    f"{100 * tail:.1f} % of its variance outside; widen the grid")
-        warnings.warn(msg, VarianceTruncationWarning, stacklevel=4)
+        warn(msg, VarianceTruncationWarning)
 
     def variances(self, labels, *, warn: bool = True) -> dict[str, float]:
         """Variances of several signals at once (same checks as :meth:`variance`)."""

@@ -16,7 +16,6 @@ import itertools
 import json
 import multiprocessing
 import os
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -30,7 +29,7 @@ from .ride import RideIndices
 from .road.coherence import Coherence
 from .road.psd import RoadPSD
 from .vehicle.library import MODELS
-from .warnings import GridResolutionWarning
+from .warnings import GridResolutionWarning, warn
 
 __all__ = ["SweepResult", "index_value", "sweep"]
 
@@ -125,12 +124,12 @@ def _warn_under_resolved(reports, n_designs: int) -> None:
     worst = min(flagged, key=lambda r: (r["points"], r["zeta"]))
     total = sum(r["designs"] for r in flagged)
     design = ", ".join(f"{k}={v:.6g}" for k, v in worst["design"].items())
-    warnings.warn(
+    warn(
         f"f: {total} of {n_designs} designs have a mode with fewer than {_MIN_POINTS} grid "
         f"points across its half-power band (worst: {worst['points']} points at "
         f"{worst['fn']:.4g} Hz, zeta={worst['zeta']:.3g}, for {design}); their indices depend "
         "on the grid: pass a finer f (e.g. the default grid of the most lightly damped design)",
-        GridResolutionWarning, stacklevel=3)
+        GridResolutionWarning)
 
 
 @dataclass

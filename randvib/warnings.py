@@ -1,6 +1,14 @@
-"""Warning categories raised by randvib (filter them with :mod:`warnings`)."""
+"""Warning categories raised by randvib (filter them with :mod:`warnings`).
+
+Every randvib warning is issued through :func:`warn`, which attributes it to the first caller
+outside the package — the user's line — however deep inside randvib it was raised.
+"""
 
 from __future__ import annotations
+
+import os
+import sys
+import warnings as _warnings
 
 __all__ = [
     "GridResolutionWarning",
@@ -8,7 +16,19 @@ __all__ = [
     "PhysicsWarning",
     "RandvibWarning",
     "VarianceTruncationWarning",
+    "warn",
 ]
+
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__)) + os.sep
+
+
+def warn(message: str, category: type[Warning]) -> None:
+    """``warnings.warn(message, category)`` attributed to the first frame outside randvib."""
+    level, frame = 2, sys._getframe(1)  # stacklevel 1 is this function, 2 its caller
+    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
+        level += 1
+        frame = frame.f_back
+    _warnings.warn(message, category, stacklevel=level)
 
 
 class RandvibWarning(UserWarning):

@@ -23,7 +23,6 @@ With several wheels at offsets ``x_j`` (and ``y_j``), ``H_j(xi) = H(xi - x_j)`` 
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,7 +30,7 @@ from scipy import special
 
 from .._validate import as_frequency_grid, check_finite_array, check_speed
 from ..spectra import Spectrum
-from ..warnings import GridResolutionWarning, PhysicsWarning
+from ..warnings import GridResolutionWarning, PhysicsWarning, warn
 from .models import BeamOnFoundation, PlateOnFoundation
 
 __all__ = ["MovingResponse", "follow_up_frf", "moving_response", "wavenumber_grid"]
@@ -159,10 +158,10 @@ def follow_up_frf(model, x, f, speed: float, *, y: float = 0.0, quantity: str = 
         err = np.abs(H2 - H).max()
         scale = np.abs(H2).max()
         if err > 1e-3 * scale:
-            warnings.warn(
+            warn(
                 f"follow_up_frf: the wavenumber grid does not resolve the response (halving "
                 f"the step changes it by {err / scale:.2%} of its maximum); increase n_kappa "
-                "or add damping", GridResolutionWarning, stacklevel=2)
+                "or add damping", GridResolutionWarning)
         H = H2
     return H
 
@@ -180,10 +179,10 @@ def _near_critical(model, v: float) -> None:
     k = model.k if model.dims == 1 else model.K
     zeta = damping / (2.0 * np.sqrt(k * m))
     if abs(v - vcr) < 0.05 * vcr and zeta < 0.1:
-        warnings.warn(
+        warn(
             f"speed: {v:.4g} m/s is within 5 % of the critical speed {vcr:.4g} m/s with little "
             f"damping (foundation damping ratio {zeta:.3g}); the steady state hardly exists "
-            "there and the response is very sensitive to damping", PhysicsWarning, stacklevel=3)
+            "there and the response is very sensitive to damping", PhysicsWarning)
 
 
 @dataclass

@@ -22,7 +22,6 @@ diagonalises ``A`` once and runs each of its 2n modal first-order recursions thr
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,7 +29,7 @@ import scipy.linalg as sla
 from scipy import signal
 
 from .._validate import check_finite_array, check_positive, check_square_symmetric
-from ..warnings import NumericalStabilityWarning
+from ..warnings import NumericalStabilityWarning, warn
 
 __all__ = ["NewmarkResult", "newmark", "newmark_recurrence"]
 
@@ -152,19 +151,19 @@ def _check_stability(M, K, dt, beta, gamma) -> None:
     """Warn when a conditionally stable scheme (2 beta < gamma) exceeds its undamped limit
     ``w dt <= 1 / sqrt(gamma/2 - beta)`` for the highest natural frequency."""
     if gamma < 0.5:
-        warnings.warn(f"gamma: {gamma} < 1/2 makes Newmark's method unstable (negative "
-                      "numerical damping)", NumericalStabilityWarning, stacklevel=3)
+        warn(f"gamma: {gamma} < 1/2 makes Newmark's method unstable (negative "
+                      "numerical damping)", NumericalStabilityWarning)
         return
     if 2 * beta >= gamma:
         return
     w_max = float(np.sqrt(np.abs(sla.eigh(K, M, eigvals_only=True)).max()))
     limit = 1.0 / np.sqrt(gamma / 2.0 - beta)
     if w_max * dt > limit:
-        warnings.warn(
+        warn(
             f"dt: {dt:.4g} s exceeds the stability limit of this Newmark scheme (beta={beta:.4g}, "
             f"gamma={gamma:.4g}) for the {w_max / (2 * np.pi):.4g} Hz mode: dt/T = "
             f"{w_max * dt / (2 * np.pi):.4g} > {limit / (2 * np.pi):.4g}; the response will grow "
-            "without bound", NumericalStabilityWarning, stacklevel=3)
+            "without bound", NumericalStabilityWarning)
 
 
 def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float | None = None,

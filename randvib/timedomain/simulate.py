@@ -14,7 +14,6 @@ and the slopes ``xi' = v d xi/ds`` are exact, with no interpolation.
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -29,7 +28,7 @@ from ..road.profile import Profile, spectral_coefficients
 from ..road.psd import RoadPSD
 from ..spectra import Spectrum
 from ..vehicle.model import VehicleModel
-from ..warnings import GridResolutionWarning
+from ..warnings import GridResolutionWarning, warn
 from .newmark import newmark
 
 __all__ = ["CrossCheck", "Simulation", "crosscheck", "simulate"]
@@ -139,10 +138,10 @@ def _check_dt(vehicle: VehicleModel, dt: float) -> None:
     f_top = float(modes.frequency_hz.max())
     steps = 1.0 / (f_top * dt)
     if steps < 10:
-        warnings.warn(
+        warn(
             f"dt: {dt:.4g} s resolves the highest mode ({f_top:.3g} Hz) with {steps:.1f} steps "
             "per period; use at least about 10 (dt <= {0:.3g} s)".format(0.1 / f_top),
-            GridResolutionWarning, stacklevel=3)
+            GridResolutionWarning)
 
 
 def _default_dt(vehicle: VehicleModel) -> float:
@@ -296,10 +295,10 @@ def simulate(vehicle: VehicleModel, road: RoadPSD | None = None, speed: float = 
         f_need = min(0.5 / dt, 3.0 * float(vehicle.modes().frequency_hz.max()))
         lam_min = v / f_need
         if profile.dx > lam_min / 2:
-            warnings.warn(
+            warn(
                 f"profile: spacing {profile.dx:.4g} m is coarser than half the shortest "
                 f"wavelength the run needs ({lam_min:.4g} m at {f_need:.3g} Hz and {v} m/s)",
-                GridResolutionWarning, stacklevel=2)
+                GridResolutionWarning)
         xi, slope = _inputs_from_profile(profile, vehicle, v, t_all)
         prof = profile
         band = profile.n_band or (1.0 / profile.length, 0.5 / profile.dx)

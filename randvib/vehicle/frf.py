@@ -6,14 +6,13 @@ frequencies at once with a stacked LAPACK solve; output FRFs follow from the out
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from .._validate import as_frequency_grid
-from ..warnings import GridResolutionWarning
+from ..warnings import GridResolutionWarning, warn
 from .realmodal import ResponseEvaluator, real_modal_maps
 
 __all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf", "half_power_points"]
@@ -191,7 +190,7 @@ def half_power_points(fn, zeta, f) -> np.ndarray:
     return np.where(relevant, count, -1)
 
 
-def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 3) -> list[str]:
+def check_grid_resolution(vehicle, f, *, min_points: int = 5) -> list[str]:
     """Warn for every mode inside the grid whose half-power band holds < ``min_points``.
 
     The half-power band of a mode with frequency ``f_n`` and damping ratio ``zeta`` is
@@ -209,6 +208,6 @@ def check_grid_resolution(vehicle, f, *, min_points: int = 5, stacklevel: int = 
             msg = (f"f: the grid has {count} point(s) across the half-power band "
                    f"{lo:.4g}–{hi:.4g} Hz of the {fn:.4g} Hz mode ({dom}, zeta={zeta:.3g}); "
                    f"use at least {min_points} (e.g. a finer or geometric grid)")
-            warnings.warn(msg, GridResolutionWarning, stacklevel=stacklevel)
+            warn(msg, GridResolutionWarning)
             messages.append(msg)
     return messages
