@@ -16,7 +16,15 @@ from .road.coherence import Coherence, FullyCorrelated
 from .road.excitation import excitation
 from .road.psd import RoadPSD
 from .spectra import Spectrum
-from .vehicle.frf import FRF, check_grid_resolution, frf, modal_response_factor
+from .vehicle.frf import (
+    FRF,
+    MIN_POINTS_PER_BAND,
+    check_grid_resolution,
+    frf,
+    half_power_points,
+    modal_response_factor,
+    real_modal_maps_of,
+)
 from .vehicle.model import VehicleModel
 
 __all__ = ["Analysis", "analyze", "default_frequency_grid"]
@@ -153,7 +161,12 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
         f = as_frequency_grid(f)
     coherence = FullyCorrelated() if coherence is None else coherence
     if check_grid:
-        check_grid_resolution(vehicle, f)
+        # the modal blocks (computed for the response anyway) screen the grid; the named,
+        # per-mode warnings come from the eigen-analysis only when a mode is under-resolved
+        maps = real_modal_maps_of(vehicle, outputs)
+        counts = None if maps is None else half_power_points(*maps.modal_parameters(), f)
+        if counts is None or np.any((counts >= 0) & (counts < MIN_POINTS_PER_BAND)):
+            check_grid_resolution(vehicle, f)
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
     Y = modal_response_factor(vehicle, f, S_in._lowrank, outputs)
     if Y is not None:

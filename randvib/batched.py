@@ -33,8 +33,7 @@ from .vehicle.assembly import G_ACCEL
 from .vehicle.frf import half_power_points
 from .vehicle.realmodal import ResponseEvaluator, real_modal_maps
 
-__all__ = ["AffinePlan", "BatchedIndices", "affine_plan", "batched_indices", "block_modes",
-           "worst_resolution"]
+__all__ = ["AffinePlan", "BatchedIndices", "affine_plan", "batched_indices", "worst_resolution"]
 
 _TWO_PI = 2.0 * np.pi
 _SCALARS = {"body_accel_rms": "body.accel", "pitch_accel_rms": "body.pitch_accel",
@@ -111,14 +110,6 @@ class BatchedIndices:
     values: dict[str, np.ndarray]
     resolution: np.ndarray
     worst_mode: np.ndarray
-
-
-def block_modes(c0: np.ndarray, c1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Natural frequency [Hz] and damping ratio of the 2x2 blocks ``s² + c1 s + c0`` of the
-    real modal form; ``zeta = inf`` for blocks of two real (overdamped) eigenvalues."""
-    under = c1 * c1 < 4.0 * c0
-    wn = np.sqrt(np.where(under, c0, 1.0))
-    return wn / _TWO_PI, np.where(under, c1 / (2.0 * wn), np.inf)
 
 
 def worst_resolution(fn: np.ndarray, zeta: np.ndarray, f: np.ndarray):
@@ -305,7 +296,7 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
             if maps is None:
                 return None
             resolution[start:start + B], worst_mode[start:start + B] = worst_resolution(
-                *block_modes(maps.c0, maps.c1), f)
+                *maps.modal_parameters(), f)
             Y = evaluator(maps)                                             # (B, p, 2 T nf)
             rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
             aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)

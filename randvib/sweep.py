@@ -28,6 +28,7 @@ from .batched import affine_plan, batched_indices, worst_resolution
 from .ride import RideIndices
 from .road.coherence import Coherence
 from .road.psd import RoadPSD
+from .vehicle.frf import MIN_POINTS_PER_BAND
 from .vehicle.library import MODELS
 from .warnings import GridResolutionWarning, warn
 
@@ -103,13 +104,10 @@ def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, me
     return rows, _under_resolved(designs, fewest, worst)
 
 
-_MIN_POINTS = 5
-
-
 def _under_resolved(designs, fewest, worst) -> dict:
     """How many designs have a mode with fewer than 5 points across its half-power band,
     and the worst of them (its count, mode and design)."""
-    bad = np.flatnonzero((fewest >= 0) & (fewest < _MIN_POINTS))
+    bad = np.flatnonzero((fewest >= 0) & (fewest < MIN_POINTS_PER_BAND))
     if not bad.size:
         return {"designs": 0}
     k = bad[np.lexsort((worst[bad, 1], fewest[bad]))[0]]   # fewest points, then least damped
@@ -125,7 +123,7 @@ def _warn_under_resolved(reports, n_designs: int) -> None:
     total = sum(r["designs"] for r in flagged)
     design = ", ".join(f"{k}={v:.6g}" for k, v in worst["design"].items())
     warn(
-        f"f: {total} of {n_designs} designs have a mode with fewer than {_MIN_POINTS} grid "
+        f"f: {total} of {n_designs} designs have a mode with fewer than {MIN_POINTS_PER_BAND} grid "
         f"points across its half-power band (worst: {worst['points']} points at "
         f"{worst['fn']:.4g} Hz, zeta={worst['zeta']:.3g}, for {design}); their indices depend "
         "on the grid: pass a finer f (e.g. the default grid of the most lightly damped design)",

@@ -1,5 +1,7 @@
 """The real block-diagonal modal form against direct solves and closed forms."""
 
+import importlib
+
 import numpy as np
 import pytest
 
@@ -167,3 +169,19 @@ def test_threads_sharing_the_work_array_pool_get_the_serial_results():
         threaded = list(pool.map(seat_psd, roads))
     for a, b in zip(threaded, serial, strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+def test_block_modal_parameters_equal_the_eigen_analysis(library_model):
+    """The grid screen uses the blocks' (f_n, zeta); they are vehicle.modes()' under-damped
+    modes (the overdamped blocks report zeta = inf, modes() reports them with zeta >= 1)."""
+    frf_module = importlib.import_module("randvib.vehicle.frf")  # (rv.vehicle.frf: the function)
+    fn, zeta = frf_module.real_modal_maps_of(library_model).modal_parameters()
+    under = np.isfinite(zeta[0])
+    modes = library_model.modes()
+    keep = modes.damping_ratio < 1.0
+    order = np.argsort(fn[0][under])
+    np.testing.assert_allclose(fn[0][under][order], np.sort(modes.frequency_hz[keep]),
+                               rtol=1e-10)
+    np.testing.assert_allclose(zeta[0][under][order],
+                               modes.damping_ratio[keep][np.argsort(modes.frequency_hz[keep])],
+                               rtol=1e-8)

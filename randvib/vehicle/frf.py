@@ -190,7 +190,11 @@ def half_power_points(fn, zeta, f) -> np.ndarray:
     return np.where(relevant, count, -1)
 
 
-def check_grid_resolution(vehicle, f, *, min_points: int = 5) -> list[str]:
+#: Grid points a half-power band must hold for its resonance to count as resolved.
+MIN_POINTS_PER_BAND = 5
+
+
+def check_grid_resolution(vehicle, f, *, min_points: int = MIN_POINTS_PER_BAND) -> list[str]:
     """Warn for every mode inside the grid whose half-power band holds < ``min_points``.
 
     The half-power band of a mode with frequency ``f_n`` and damping ratio ``zeta`` is

@@ -49,6 +49,14 @@ class RealModalMaps:
     c1: np.ndarray
     G: np.ndarray
 
+    def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
+        """Natural frequency [Hz] and damping ratio of every block, each (B, n): for a
+        complex pair ``sqrt(c0) / 2 pi`` and ``c1 / (2 sqrt(c0))``; a block of two real
+        (overdamped) eigenvalues has damping ratio ``inf``."""
+        under = self.c1 * self.c1 < 4.0 * self.c0
+        wn = np.sqrt(np.where(under, self.c0, 1.0))
+        return wn / (2.0 * np.pi), np.where(under, self.c1 / (2.0 * wn), np.inf)
+
 
 def _real_basis(lam: np.ndarray, V: np.ndarray):
     """Pair the eigenvalues into real 2x2 blocks; None if they do not pair up."""
