@@ -260,6 +260,17 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
     BatchedIndices or None
         None if some chunk's modes do not pair into well-conditioned real blocks (evaluate
         those designs by the reference path).
+
+    Examples
+    --------
+    >>> import numpy as np, randvib as rv
+    >>> designs = [{"cs": 5e3}, {"cs": 15e3}]
+    >>> plan = affine_plan(rv.vehicles.quarter_car, {}, designs, ["dlc.W"])
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> out = batched_indices(plan, designs, road, 20.0, None, np.geomspace(0.05, 80.0, 2000),
+    ...                       ["dlc.W"])
+    >>> out.values["dlc.W"].round(3).tolist(), out.resolution.tolist()   # DLC, points/band
+    ([0.46, 0.288], [11, 31])
     """
     f = np.asarray(f, dtype=float)
     w = _TWO_PI * f
