@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .ride import damage_factor, liftoff_probability, weighting
+from .ride import _weighting_squared, damage_factor, liftoff_probability
 from .road.excitation import excitation
 from .spectra import Spectrum
 from .vehicle.assembly import G_ACCEL
@@ -124,9 +124,11 @@ def worst_resolution(fn: np.ndarray, zeta: np.ndarray, f: np.ndarray):
     return np.where(fewest == big, -1, fewest), np.stack([fn[rows, j], zeta[rows, j]], axis=1)
 
 
-def _static_loads(M, K, Kf, heave) -> np.ndarray:
+def _static_loads(M, K, Kf, dofs) -> np.ndarray:
     """Static wheel loads [N] (B, N) of the assembly's statics: ``K q_s = -g m`` with the body
-    masses (the diagonal of M) on the heave coordinates ``heave`` (n,), ``P0 = -Kf^T q_s``."""
+    masses (the diagonal of M) on the heave coordinates (``dofs`` ending in ``.z``),
+    ``P0 = -Kf^T q_s``."""
+    heave = np.array([d.endswith(".z") for d in dofs], dtype=float)
     Fg = -G_ACCEL * np.einsum("bii,i->bi", M, heave)
     qs = np.linalg.solve(K, Fg[:, :, None])[:, :, 0]
     return -np.einsum("bnj,bn->bj", Kf, qs)
@@ -196,7 +198,6 @@ def affine_plan(factory: Callable, base: dict, designs: Sequence[dict],
     origin = np.array([d0[p] for p in names], dtype=float)
     plan = AffinePlan(names, origin, X0, np.array(slopes), outs, m0.name, m0.dofs,
                       m0.wheel_names, pos0)
-    heave = np.array([d.endswith(".z") for d in m0.dofs], dtype=float)
     for d in {id(x): x for x in (d0, designs[len(designs) // 2], designs[-1])}.values():
         m = factory(**{**base, **d})
         pred = plan.X0 + (np.array([d[p] for p in names]) - origin) @ plan.S
@@ -204,7 +205,7 @@ def affine_plan(factory: Callable, base: dict, designs: Sequence[dict],
                 np.abs(pred - _flat(m, idx)).max() > 1e-10 * max(np.abs(pred).max(), 1.0):
             return None
         # the statics this path uses must be the model's (true for assembled models)
-        P0 = _static_loads(m.M[None], m.K[None], m.Kf[None], heave)[0]
+        P0 = _static_loads(m.M[None], m.K[None], m.Kf[None], m.dofs)[0]
         ref = np.array([m.static_loads[w] for w in m.wheel_names])
         if np.abs(P0 - ref).max() > 1e-9 * np.abs(ref).max():
             return None
@@ -280,10 +281,7 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
             or np.any(S_in.f != f):
         S_in = excitation(road, f, speed, plan.wheel_positions, coherence=coherence)
     # trapezoid weights on f, their square roots folded into L: variances = sums of squares
-    wf = np.zeros(f.size)
-    wf[1:] += np.diff(f) / 2
-    wf[:-1] += np.diff(f) / 2
-    L = np.sqrt(wf) * S_in._lowrank                                    # (N, T, nf)
+    L = np.sqrt(S_in._trapezoid_weights()) * S_in._lowrank             # (N, T, nf)
     T = L.shape[1]
     if chunk is None:  # Z and Y of a chunk ~16 MB
         chunk = int(np.clip(16e6 // (8 * (2 * n + 2 * N + p) * 2 * T * f.size), 4, 64))
@@ -293,8 +291,7 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
     if weighted:  # |Wk|² on the float view's (t, f, re/im) order
         seat = "seat.accel" if "seat.accel" in plan.outputs else "body.accel"
         j_seat = plan.outputs.index(seat)
-        wk2 = np.tile(np.repeat(np.abs(weighting("Wk", f)) ** 2, 2), T)
-    heave = np.array([d.endswith(".z") for d in plan.dofs], dtype=float)
+        wk2 = np.tile(np.repeat(_weighting_squared("Wk", f.tobytes()), 2), T)
     values = np.array([[d[k] for k in plan.names] for d in designs], dtype=float)
     table = {name: np.empty(len(designs)) for name in indices}
     resolution = np.empty(len(designs), dtype=int)
@@ -311,7 +308,7 @@ def batched_indices(plan: AffinePlan, designs: Sequence[dict], road, speed: floa
             Y = evaluator(maps)                                             # (B, p, 2 T nf)
             rms = np.sqrt(np.maximum(np.vecdot(Y, Y), 0.0))                 # (B, p)
             aw = np.sqrt(Y[:, j_seat] ** 2 @ wk2) if weighted else np.zeros(B)
-            P0 = _static_loads(M, K, Kf, heave)                             # (B, N)
+            P0 = _static_loads(M, K, Kf, plan.dofs)                         # (B, N)
             cache: dict[str, object] = {}
             for name in indices:
                 field, _, key = name.removeprefix("max.").partition(".")

@@ -351,7 +351,7 @@ class Spectrum:
         """
         if label is None:
             return {s: self.variance(s, warn=warn) for s in self._labels}
-        var = float(np.trapezoid(self.psd(label), self._f))
+        var = float(self.psd(label) @ self._trapezoid_weights())
         # (an analytically vanishing output, RMS < 1e-12 in SI units, is round-off: no check)
         if warn and var > 1e-24:
             tail, up, low = self._tail_estimate(label)

@@ -262,6 +262,8 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     >>> by_speed.parameters, by_speed.shape
     (['cs', 'speed'], (2, 3))
     """
+    if isinstance(vehicle, str) and vehicle not in MODELS:
+        raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
     kw = dict(indices=indices, base=base, coherence=coherence, f=f, executor=executor,
               chunk_size=chunk_size, progress=progress, method=method)
     if np.ndim(speed) > 0:
@@ -275,8 +277,6 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
 def _sweep_grid(vehicle, parameters, road, speed, *, indices, base, coherence, f, executor,
                 chunk_size, progress, method) -> tuple[SweepResult, list[dict]]:
     """:func:`sweep` at one speed: the table and the grid-resolution reports of its tasks."""
-    if isinstance(vehicle, str) and vehicle not in MODELS:
-        raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
     if not parameters:
         raise ValueError("parameters: give at least one parameter with a list of values")
     names = list(parameters)
@@ -348,9 +348,7 @@ def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence,
     for v in speeds:
         check_speed(v)
     if f is None:  # one grid for all: the default at the highest speed covers every band
-        make = MODELS.get(vehicle) if isinstance(vehicle, str) else vehicle
-        if make is None:
-            raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
+        make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
         first = {k: float(vals[0]) for k, vals in parameters.items() if len(vals)}
         f = analyze(make(**{**(base or {}), **first}), road, max(speeds), None,
                     coherence=coherence, check_grid=False).f

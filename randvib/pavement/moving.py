@@ -81,6 +81,8 @@ def _plate_frf(model, x, y, omega, v, quantity, kx, ky):
     Ex = np.exp(1j * np.outer(kx, x))
     ey = np.exp(1j * ky * y)
     q = model.quantity_factor(quantity, kx[:, None], ky[None, :])     # (nkx, nky)
+    # one (nkx, nky) slab per frequency: its 512² divisions dwarf the loop's overhead, and all
+    # frequencies at once would hold nf x 4 MB
     for i, w in enumerate(omega):
         Om = w - kx * v
         G = q / model.dynamic_stiffness(kx[:, None], ky[None, :], Om[:, None])

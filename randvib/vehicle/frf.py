@@ -13,7 +13,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid
 from ..warnings import GridResolutionWarning, warn
-from .realmodal import ResponseEvaluator, real_modal_maps
+from .realmodal import SINGULAR_ON_GRID, ResponseEvaluator, real_modal_maps
 
 __all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf", "half_power_points"]
 
@@ -111,10 +111,7 @@ def _solve(vehicle, f) -> np.ndarray:
     try:
         return np.linalg.solve(A, Q)
     except np.linalg.LinAlgError:
-        raise ValueError(
-            "f: the dynamic stiffness is singular on the grid (an undamped resonance or a "
-            "rigid-body mode at 0 Hz); move the grid off it or add damping"
-        ) from None
+        raise ValueError(SINGULAR_ON_GRID) from None
 
 
 def frf(vehicle, f, outputs: Sequence[str] | None = None, *, method: str = "auto") -> FRF:

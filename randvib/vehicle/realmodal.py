@@ -28,6 +28,8 @@ from .. import _workspace
 __all__ = ["RealModalMaps", "ResponseEvaluator", "real_modal_maps"]
 
 _COND_MAX = 1e8
+SINGULAR_ON_GRID = ("f: the dynamic stiffness is singular on the grid (an undamped resonance or "
+                    "a rigid-body mode at 0 Hz); move the grid off it or add damping")
 
 
 @dataclass(frozen=True)
@@ -166,9 +168,7 @@ def _check_nonsingular(maps: RealModalMaps, w: np.ndarray) -> None:
     if suspect.any():
         det = np.abs(c0[suspect][:, None] - w2) + np.abs(c1[suspect][:, None]) * w
         if np.any(det <= 1e-9 * scale[suspect]):
-            raise ValueError(
-                "f: the dynamic stiffness is singular on the grid (an undamped resonance or a "
-                "rigid-body mode at 0 Hz); move the grid off it or add damping")
+            raise ValueError(SINGULAR_ON_GRID)
 
 
 class ResponseEvaluator:
