@@ -152,12 +152,15 @@ def test_outputs_and_plots(serial, tmp_path):
     serial.to_json(tmp_path / "s.json")
     df = pytest.importorskip("pandas") and serial.to_pandas()
     assert list(df.columns) == ["csf", "csr", *INDICES]
-    art = serial.plot("seat_accel_rms")
-    assert art is not None
+    art = serial.plot("seat_accel_rms")         # a filled contour of the grid's values
+    z = serial.array("seat_accel_rms")
+    assert art.levels[0] <= z.min() and art.levels[-1] >= z.max()
+    assert (art.axes.get_xlabel(), art.axes.get_ylabel()) == ("csf", "csr")
     one = sweep("quarter_car", {"cs": [5e3, 15e3]}, ROAD, 20.0, indices=["dlc.W"],
                 progress=False)
-    (line,) = [one.plot("dlc.W")]
-    assert len(line.get_xdata()) == 2
+    line = one.plot("dlc.W")
+    np.testing.assert_array_equal(line.get_xdata(), [5e3, 15e3])
+    np.testing.assert_array_equal(line.get_ydata(), one.array("dlc.W"))
 
 
 def test_xarray_dataset_is_indexed_by_the_parameter_values():
