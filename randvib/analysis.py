@@ -16,15 +16,7 @@ from .road.coherence import Coherence, FullyCorrelated
 from .road.excitation import excitation
 from .road.psd import RoadPSD
 from .spectra import Spectrum
-from .vehicle.frf import (
-    FRF,
-    MIN_POINTS_PER_BAND,
-    check_grid_resolution,
-    frf,
-    half_power_points,
-    modal_response_factor,
-    real_modal_maps_of,
-)
+from .vehicle.frf import FRF, check_grid_resolution, frf, modal_response_factor
 from .vehicle.model import VehicleModel
 
 __all__ = ["Analysis", "analyze", "default_frequency_grid"]
@@ -160,15 +152,10 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     else:
         f = as_frequency_grid(f)
     coherence = FullyCorrelated() if coherence is None else coherence
-    if check_grid:
-        # the modal blocks (computed for the response anyway) screen the grid; the named,
-        # per-mode warnings come from the eigen-analysis only when a mode is under-resolved
-        maps = real_modal_maps_of(vehicle, outputs)
-        counts = None if maps is None else half_power_points(*maps.modal_parameters(), f)
-        if counts is None or np.any((counts >= 0) & (counts < MIN_POINTS_PER_BAND)):
-            check_grid_resolution(vehicle, f)
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
     Y = modal_response_factor(vehicle, f, S_in._lowrank, outputs)
+    if check_grid:  # (after the modal form is cached on the model: the check reuses it)
+        check_grid_resolution(vehicle, f)
     if Y is not None:
         idx = vehicle.outputs.index(outputs)
         labels = [vehicle.outputs.labels[i] for i in idx]

@@ -13,7 +13,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid
 from ..warnings import GridResolutionWarning, warn
-from .realmodal import SINGULAR_ON_GRID, ResponseEvaluator, real_modal_maps
+from .realmodal import SINGULAR_ON_GRID, RealModalMaps, ResponseEvaluator, real_modal_maps
 
 __all__ = ["FRF", "check_grid_resolution", "coordinate_frf", "frf", "half_power_points"]
 
@@ -199,6 +199,14 @@ def check_grid_resolution(vehicle, f, *, min_points: int = MIN_POINTS_PER_BAND) 
     :class:`~randvib.warnings.GridResolutionWarning`).
     """
     f = np.asarray(f, dtype=float)
+    # a real modal form already cached on the model screens the grid cheaply; the named
+    # per-mode messages need the eigen-analysis only when some mode is under-resolved
+    cached = getattr(vehicle, "_modal_cache", None) or {}
+    maps = next((m for m in cached.values() if isinstance(m, RealModalMaps)), None)
+    if maps is not None:
+        screen = half_power_points(*maps.modal_parameters(), f)
+        if not np.any((screen >= 0) & (screen < min_points)):
+            return []
     modes = vehicle.modes()
     counts = half_power_points(modes.frequency_hz, modes.damping_ratio, f)
     messages = []
