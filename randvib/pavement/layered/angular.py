@@ -14,6 +14,7 @@ kernel at the Doppler-shifted frequencies is interpolated from :class:`KernelTab
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import numpy as np
@@ -42,7 +43,7 @@ def angular_coefficients(model, quantity, k, theta, omega, v, st, n_modes):
     graded = _has_viscoelastic(model)
     jump = None if graded else _zero_frequency_jump(quantity, k)
     out = np.empty((k.size, n_modes, omega.size), complex)
-    chunk = max(1, int(2e6 // (k.size * N)))
+    chunk = max(1, int(2e5 // (k.size * N)))          # ~3 MB temporaries: cache-sized
     cos_t = np.cos(theta)
     for s in range(0, omega.size, chunk):
         w = omega[s: s + chunk]
@@ -89,22 +90,29 @@ def _jump_correction(quantity, model, k, w, v, jump, N, n_modes):
     return corr.transpose(1, 0, 2)
 
 
-def _graded_rule():
-    """Relative nodes/weights on (0, 1] for a side of length 1 from theta*: panels
-    [4^-j-1, 4^-j] (Gauss 16 on the outermost, 8 on the next, 6 below) down to 4^-7."""
+@functools.lru_cache(maxsize=16)
+def _graded_rule(n_modes: int):
+    """Relative nodes/weights on (0, 1] for a side of length ``L <= pi`` from theta*:
+    panels [4^-j-1, 4^-j] (Gauss 16 on the outermost, 8 on the next, 6 below) down to
+    4^-7, each split so that ``cos(m theta)`` up to ``m = n_modes - 1`` stays within the
+    degree its rule integrates exactly (``m h <= 2 n - 4`` for a sub-panel of length
+    ``h`` and ``n`` points)."""
     edges = 4.0 ** -np.arange(0, 8)
     nodes, weights = [], []
-    for j, (hi, lo) in enumerate(itertools.pairwise(edges)):
-        x, w = np.polynomial.legendre.leggauss(16 if j == 0 else 8 if j == 1 else 6)
-        nodes.append(0.5 * (hi - lo) * x + 0.5 * (hi + lo))
-        weights.append(0.5 * (hi - lo) * w)
-    x, w = np.polynomial.legendre.leggauss(6)
-    nodes.append(0.5 * edges[-1] * (x + 1.0))
-    weights.append(0.5 * edges[-1] * w)
+    panels = [(hi, lo, 16 if j == 0 else 8 if j == 1 else 6)
+              for j, (hi, lo) in enumerate(itertools.pairwise(edges))]
+    panels.append((edges[-1], 0.0, 6))
+    m_top = max(n_modes - 1, 1)
+    for hi, lo, n in panels:
+        parts = max(1, int(np.ceil(m_top * np.pi * (hi - lo) / (2 * n - 4))))
+        x, w = np.polynomial.legendre.leggauss(n)
+        for a, b in itertools.pairwise(np.linspace(lo, hi, parts + 1)):
+            nodes.append(0.5 * (b - a) * x + 0.5 * (b + a))
+            weights.append(0.5 * (b - a) * w)
     return np.concatenate(nodes), np.concatenate(weights)
 
 
-_U, _WU = _graded_rule()
+_NEAR = 1.0       # |omega / (k v)| below which the graded rules replace the midpoint sum
 
 
 def _graded_correction(cm, G, quantity, model, k, w, v, theta, table):
@@ -114,11 +122,12 @@ def _graded_correction(cm, G, quantity, model, k, w, v, theta, table):
     ``|theta - theta*|`` there, a hysteretic one makes it jump)."""
     n_modes = cm.shape[1]
     x = w[None, :] / (k[:, None] * v)
-    ik, iw = np.nonzero(np.abs(x) < 1.0)
+    ik, iw = np.nonzero(np.abs(x) < _NEAR)
     if ik.size == 0:
         return
-    ts = np.arccos(x[ik, iw])
+    ts = np.arccos(np.clip(x[ik, iw], -1.0, 1.0))
     left, right = ts, np.pi - ts
+    _U, _WU = _graded_rule(n_modes)
     th = np.concatenate([ts[:, None] - left[:, None] * _U, ts[:, None] + right[:, None] * _U],
                         axis=1)
     wt = np.concatenate([left[:, None] * _WU, right[:, None] * _WU], axis=1) / np.pi

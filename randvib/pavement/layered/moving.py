@@ -226,14 +226,29 @@ def _frf(model, quantity, xi, eta, f, v, st: Settings) -> np.ndarray:
 
 def _project(A, k, rho, phi):
     """``sum_{k,m} A[k, m, :] J_m(k rho) cos(m phi)`` over the significant (k, m) pairs:
-    (nf', P)."""
-    kk, mm = _significant_pairs(A, _bessel_bound(A.shape[1], k * rho.max()))
+    (nf', P). One real matrix product per order ``m`` on its significant wavenumbers; the
+    Bessel table is built for blocks of points so that it stays near 16 MB."""
+    n_modes, nf = A.shape[1], A.shape[2]
+    kk, mm = _significant_pairs(A, _bessel_bound(n_modes, k * rho.max()))
     rows = np.unique(kk)                                       # Bessel only where needed
     pos = np.searchsorted(rows, kk)
-    J = bessel_table(int(mm.max()), np.outer(k[rows], rho))[mm, pos]          # (pairs, P)
-    B = J * np.cos(mm[:, None] * phi[None, :])
-    Ap = A[kk, mm]                                                            # (pairs, nf)
-    return Ap.real.T @ B + 1j * (Ap.imag.T @ B)
+    m_max = int(mm.max())
+    groups = []
+    for m in np.unique(mm):
+        sel = mm == m
+        Am = A[kk[sel], m]                                                    # (n_m, nf)
+        groups.append((int(m), pos[sel], np.concatenate([Am.real, Am.imag], axis=1)))
+    cos_m = np.cos(np.arange(m_max + 1)[:, None] * phi[None, :])              # (M, P)
+    step = max(1, int(2e6 // ((m_max + 1) * rows.size)))
+    out = np.empty((nf, rho.size), complex)
+    for c in range(0, rho.size, step):
+        cols = slice(c, c + step)
+        J = bessel_table(m_max, np.outer(k[rows], rho[cols]))                 # (M, nk', Pc)
+        acc = np.zeros((2 * nf, J.shape[2]))
+        for m, p_m, R in groups:
+            acc += (R.T @ J[m, p_m]) * cos_m[m, cols]
+        out[:, cols] = acc[:nf] + 1j * acc[nf:]
+    return out
 
 
 def _band_response(model, quantity, k, weight, theta, omega, v, st, n_modes, waves, rho,

@@ -62,17 +62,19 @@ def bessel_table(m_max: int, x) -> np.ndarray:
     out[0] = special.j0(x)
     if m_max >= 1:
         out[1] = special.j1(x)
-    fwd = x > m_max
-    if m_max >= 2 and np.any(fwd):
-        xf = x[fwd]
-        jm1, jm = out[0, fwd], out[1, fwd]
-        for m in range(1, m_max):
-            jp = 2.0 * m / xf * jm - jm1
-            out[m + 1, fwd] = jp
-            jm1, jm = jm, jp
-    bwd = (~fwd) & (x > 0)
-    if m_max >= 2 and np.any(bwd):
-        out[:, bwd] = _miller(m_max, x[bwd])
+    if m_max >= 2:
+        fwd = np.flatnonzero(x > m_max)
+        if fwd.size:
+            two_over_x = 2.0 / x[fwd]
+            block = np.empty((m_max + 1, fwd.size))
+            block[:2] = out[:2, fwd]
+            for m in range(1, m_max):
+                np.multiply(block[m], m * two_over_x, out=block[m + 1])
+                block[m + 1] -= block[m - 1]
+            out[:, fwd] = block
+        bwd = np.flatnonzero((x <= m_max) & (x > 0))
+        if bwd.size:
+            out[:, bwd] = _miller(m_max, x[bwd])
     return out.reshape((m_max + 1, *shape))
 
 
