@@ -139,7 +139,7 @@ def _check_analysis_memory(vehicle, nf, outputs) -> None:
 
 def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *,
             coherence: Coherence | None = None, outputs: Sequence[str] | None = None,
-            check_grid: bool = True) -> Analysis:
+            check_grid: bool = True, linearize: str | None = None, **linearization) -> Analysis:
     """Response spectra of ``vehicle`` driven at ``speed`` over ``road``.
 
     Parameters
@@ -160,6 +160,12 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     check_grid : bool
         Warn (:class:`~randvib.warnings.GridResolutionWarning`) if the grid under-resolves a
         mode.
+    linearize : {None, "statistical"}
+        For a vehicle with nonlinear elements (:class:`randvib.nonlinear.NonlinearVehicle`):
+        ``"statistical"`` runs :func:`randvib.nonlinear.linearize` (Gaussian-closure
+        equivalent gains iterated to a fixed point) and returns its ``LinearizedAnalysis``.
+    **linearization
+        ``tol``, ``max_iter``, ``relaxation`` for :func:`randvib.nonlinear.linearize`.
 
     Examples
     --------
@@ -171,6 +177,17 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     >>> round(res.rms("tire.W.force"))         # N
     14097
     """
+    if linearize not in (None, "statistical"):
+        raise ValueError(f"linearize: must be None or 'statistical', got {linearize!r}")
+    if linearization and linearize is None:
+        raise TypeError(f"analyze: {sorted(linearization)} only apply with "
+                        "linearize='statistical'")
+    if getattr(vehicle, "is_nonlinear", False):
+        if linearize is None:
+            raise ValueError(f"vehicle: {vehicle!r} has nonlinear elements; pass "
+                             "linearize='statistical' (or drop the elements)")
+        return vehicle.linearize(road, speed, f, coherence=coherence, outputs=outputs,
+                                 check_grid=check_grid, **linearization)
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
     if not isinstance(road, RoadPSD):

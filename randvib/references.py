@@ -55,6 +55,10 @@ REFERENCES: dict[str, str] = {
     "gillespie1992": "T. D. Gillespie (1992), Fundamentals of Vehicle Dynamics, SAE.",
     "chrono": "Project Chrono, RandomSurfaceTerrain (vehicle module), projectchrono.org.",
     # ---- random vibration, signal processing, integration
+    "caughey1963": 'T. K. Caughey (1963), "Equivalent linearization techniques", Journal of '
+                   "the Acoustical Society of America 35(11):1706–1711.",
+    "roberts1990": "J. B. Roberts, P. D. Spanos (1990), Random Vibration and Statistical "
+                   "Linearization, Wiley.",
     "rice1944": 'S. O. Rice (1944), "Mathematical analysis of random noise", Bell System '
                 "Technical Journal 23:282–332.",
     "welch1967": 'P. D. Welch (1967), "The use of fast Fourier transform for the estimation of '

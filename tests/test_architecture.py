@@ -66,6 +66,7 @@ def layer_of(module: str) -> str:
              "pavement": "Pavement", "analysis": "Analysis", "indices": "Analysis",
              "ride": "Analysis", "iso2631": "Analysis", "comfort": "Analysis",
              "fatigue": "Analysis", "divergence": "Analysis", "periodic": "Analysis",
+             "nonlinear": "Analysis",
              "sweep": "Studies", "batched": "Studies", "sweep_result": "Studies",
              "cli": "Face", "specs": "Face",
              "report": "Face", "plotting": "Face", "__init__": "Face", "_version": "Base",

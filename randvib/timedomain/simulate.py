@@ -256,6 +256,9 @@ def simulate(vehicle: VehicleModel, road: RoadPSD | None = None, speed: float = 
     Returns
     -------
     Simulation
+        For a :class:`randvib.nonlinear.NonlinearVehicle`, the
+        :class:`~randvib.nonlinear.NonlinearSimulation` of
+        :func:`randvib.nonlinear.simulate_nonlinear` (Newmark with Newton iterations).
 
     Examples
     --------
@@ -265,6 +268,13 @@ def simulate(vehicle: VehicleModel, road: RoadPSD | None = None, speed: float = 
     >>> sim.t.size, sorted(sim.histories)[:2]
     (5001, ['body.accel', 'body.disp'])
     """
+    if getattr(vehicle, "is_nonlinear", False):     # randvib.nonlinear.NonlinearVehicle
+        if profile is not None or scheme != "average" or n_min is not None or n_max is not None:
+            raise ValueError("simulate: a vehicle with nonlinear elements runs on a synthesized "
+                             "road with the average-acceleration scheme (Newton iterations); "
+                             "profile, scheme, n_min and n_max are not supported")
+        return vehicle.simulate(road, speed, duration, dt, rng, coherence=coherence,
+                                warmup=warmup, outputs=outputs)
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
     v = check_speed(speed)

@@ -1,0 +1,208 @@
+"""A linear vehicle model with nonlinear elements attached to some of its coordinates.
+
+The elements act along named outputs of the model (a stroke, a tire deflection). For each set of
+equivalent gains the linear model is modified by rank-one terms along those coordinates, so any
+:class:`~randvib.vehicle.model.VehicleModel` — a library model, an Assembly, user matrices — can
+carry them. References: Roberts & Spanos (1990) [roberts1990], ch. 5.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..vehicle.model import VehicleModel
+from ..vehicle.outputs import frozen_copy
+from .elements import Equivalent, NonlinearElement
+
+__all__ = ["Attachment", "NonlinearVehicle"]
+
+# the linear coefficients a library model puts on each coordinate: label -> parameter names
+_LIBRARY_COEFFICIENTS = {
+    "quarter car": {"stroke.W": ("ks", "cs")},
+}
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """One element on one coordinate of the model.
+
+    Attributes
+    ----------
+    label : str
+        The output the element acts along (its displacement ``d = r q + e xi``).
+    element : NonlinearElement
+    k0, c0 : float
+        The linear model's own stiffness [N/m] and damping [N s/m] on that coordinate (what the
+        element replaces, per ``element.replaces``).
+    r : ndarray (n,)
+        ``dd/dq``.
+    e : ndarray (N,)
+        ``dd/dxi`` (non-zero for tire deflections).
+    """
+
+    label: str
+    element: NonlinearElement
+    k0: float
+    c0: float
+    r: np.ndarray
+    e: np.ndarray
+
+    def linear_part(self) -> tuple[float, float]:
+        """The stiffness and damping of the linear model this element takes out [N/m, N s/m]."""
+        rep = self.element.replaces
+        return (self.k0 if "k" in rep else 0.0), (self.c0 if "c" in rep else 0.0)
+
+
+class NonlinearVehicle:
+    """A :class:`VehicleModel` with nonlinear elements on some of its coordinates.
+
+    Parameters
+    ----------
+    vehicle : VehicleModel
+        The linear model; its static equilibrium is the reference of the elements' ``d``.
+    elements : mapping
+        Output label -> :class:`~randvib.nonlinear.elements.NonlinearElement`, e.g.
+        ``{"stroke.W": AsymmetricDamper(8e3, 22e3)}``. A label must be a pure displacement
+        output (``stroke.*``, ``tire.*.deflection`` or a coordinate's ``.disp``).
+    linear : mapping, optional
+        Output label -> ``(k0, c0)``: the model's own stiffness [N/m] and damping [N s/m] on
+        that coordinate, needed where an element replaces them (``element.replaces``). Tire
+        deflections take them from the wheel, the quarter car's stroke from its parameters.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+    >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+    ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+    >>> car.attachments[0].c0                         # the quarter car's cs it replaces
+    15000.0
+    """
+
+    is_nonlinear = True
+
+    def __init__(self, vehicle: VehicleModel, elements: Mapping[str, NonlinearElement], *,
+                 linear: Mapping[str, tuple[float, float]] | None = None):
+        if not isinstance(vehicle, VehicleModel):
+            raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
+        if not elements:
+            raise ValueError("elements: give at least one {output label: element}")
+        linear = dict(linear or {})
+        self.vehicle = vehicle
+        atts = []
+        for label, element in elements.items():
+            if not isinstance(element, NonlinearElement):
+                raise TypeError(f"elements[{label!r}]: must be a NonlinearElement, got "
+                                f"{type(element).__name__}")
+            atts.append(self._attach(label, element, linear.get(label)))
+        self.attachments: tuple[Attachment, ...] = tuple(atts)
+
+    def _attach(self, label, element, given) -> Attachment:
+        o = self.vehicle.outputs
+        if label not in o:
+            raise KeyError(f"elements: unknown output {label!r}; see vehicle.outputs.labels")
+        i = o.index([label])[0]
+        if np.any(o.Dv[i]) or np.any(o.Da[i]) or np.any(o.Ev[i]) or not np.any(o.Dq[i]):
+            raise ValueError(f"elements: {label!r} is not a displacement coordinate (an element "
+                             "acts along a stroke, a tire deflection or a displacement)")
+        k0, c0 = given if given is not None else self._linear_coefficients(label, element)
+        return Attachment(label, element, float(k0), float(c0), np.array(o.Dq[i]),
+                          np.array(o.Ex[i]))
+
+    def _linear_coefficients(self, label, element) -> tuple[float, float]:
+        if label.startswith("tire.") and label.endswith(".deflection"):
+            wheel = self.vehicle.wheels[self.vehicle.wheel_names.index(label.split(".")[1])]
+            return wheel.k, wheel.c
+        names = _LIBRARY_COEFFICIENTS.get(self.vehicle.name, {}).get(label)
+        if names is not None:
+            p = self.vehicle.parameters
+            return p[names[0]], p[names[1]]
+        if element.replaces:
+            raise ValueError(f"linear: {element!r} replaces the model's own coefficients on "
+                             f"{label!r}; give them as linear={{{label!r}: (k0, c0)}}")
+        return 0.0, 0.0
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{a.label!r}: {a.element!r}" for a in self.attachments)
+        return f"NonlinearVehicle({self.vehicle.name!r}, {{{inner}}})"
+
+    @property
+    def name(self) -> str:
+        return self.vehicle.name
+
+    @property
+    def labels(self) -> tuple[str, ...]:
+        """The coordinates carrying elements."""
+        return tuple(a.label for a in self.attachments)
+
+    def linearize(self, road, speed: float = 20.0, f=None, **options):
+        """:func:`randvib.nonlinear.linearize` on this vehicle (what ``rv.analyze(...,
+        linearize="statistical")`` calls)."""
+        from .linearization import linearize
+
+        return linearize(self, road, speed, f, **options)
+
+    def simulate(self, road, speed: float = 20.0, duration: float = 60.0, dt=None, rng=None,
+                 **options):
+        """:func:`randvib.nonlinear.simulate_nonlinear` on this vehicle (what
+        ``rv.timedomain.simulate`` calls)."""
+        from .simulate import simulate_nonlinear
+
+        return simulate_nonlinear(self, road, speed, duration, dt, rng, **options)
+
+    def equivalent_model(self, gains: list[Equivalent]) -> VehicleModel:
+        """The linear model with each element replaced by its equivalent stiffness and damping.
+
+        Parameters
+        ----------
+        gains : list of Equivalent
+            One per attachment, in order.
+
+        Returns
+        -------
+        VehicleModel
+        """
+        veh = self.vehicle
+        K, C = np.array(veh.K), np.array(veh.C)
+        Kf, Cf = np.array(veh.Kf), np.array(veh.Cf)
+        out = veh.outputs
+        rows = {nm: np.array(getattr(out, nm)) for nm in ("Dq", "Dv", "Ex", "Ev")}
+        wheels = list(veh.wheels)
+        for att, g in zip(self.attachments, gains, strict=True):
+            k_lin, c_lin = att.linear_part()
+            dk, dc = g.k - k_lin, g.c - c_lin
+            K += dk * np.outer(att.r, att.r)
+            C += dc * np.outer(att.r, att.r)
+            Kf -= dk * np.outer(att.r, att.e)
+            Cf -= dc * np.outer(att.r, att.e)
+            if att.label.startswith("tire.") and att.label.endswith(".deflection"):
+                self._retune_tire(att, dk, dc, rows, wheels)
+        outputs = dataclasses.replace(out, **{nm: frozen_copy(a) for nm, a in rows.items()})
+        return VehicleModel(name=f"{veh.name} (equivalent linear)", dofs=veh.dofs, M=veh.M,
+                            C=_sym(C), K=_sym(K), Kf=Kf, Cf=Cf, wheels=wheels,
+                            outputs=outputs, description=veh.description,
+                            static_displacement=veh.static_displacement)
+
+    def _retune_tire(self, att, dk, dc, rows, wheels) -> None:
+        """The tire's force and relative-load outputs follow its equivalent coefficients."""
+        name = att.label.split(".")[1]
+        j = self.vehicle.wheel_names.index(name)
+        w = wheels[j]
+        wheels[j] = dataclasses.replace(w, k=w.k + dk, c=w.c + dc)
+        labels = self.vehicle.outputs.labels
+        for suffix, scale in (("force", 1.0), ("rel_load", 1.0 / w.static_load)):
+            lab = f"tire.{name}.{suffix}"
+            if lab in labels:
+                i = labels.index(lab)
+                rows["Dq"][i] += scale * dk * att.r
+                rows["Ex"][i] += scale * dk * att.e
+                rows["Dv"][i] += scale * dc * att.r
+                rows["Ev"][i] += scale * dc * att.e
+
+
+def _sym(A: np.ndarray) -> np.ndarray:
+    return 0.5 * (A + A.T)
