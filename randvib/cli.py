@@ -231,7 +231,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="output folder (default: randvib-report)")
     rep.add_argument("--template", metavar="FILE",
                      help="jinja2 template replacing the built-in report.html (it may "
-                          "{% extends 'base.html' %})")
+                          "{%% extends 'base.html' %%})")
     rep.set_defaults(func=_cmd_report)
     sw = sub.add_parser("sweep", help="trade study over a parameter grid",
                         description="Evaluate the [sweep] grid of a spec; writes sweep.csv, "
