@@ -20,10 +20,13 @@ classes = ["C"]
 
 def test_default_spec_is_the_documented_example():
     spec = parse_spec(DEFAULT_SPEC)
-    assert spec.vehicle_model == "full_car"
-    assert [lab for lab, _ in spec.roads] == ["class B", "class C", "class D"]
-    assert [round(3.6 * v) for v in spec.speeds] == [36, 54, 72, 90, 108]
+    assert spec.vehicle_model == "passenger_car"
+    assert [lab for lab, _ in spec.roads] == ["class A", "class B", "class C"]
+    assert [round(3.6 * v) for v in spec.speeds] == [30, 50, 80, 100, 120]
     assert isinstance(spec.coherence, rv.road.Isotropic)
+    assert spec.validity == {"max_dlc": 0.333, "max_liftoff_probability": 1e-3,
+                             "stroke_limit": 0.08, "max_stroke_exceedance": 1e-3}
+    assert spec.exposure_h == 2.0
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
