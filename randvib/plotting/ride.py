@@ -22,37 +22,37 @@ BAND_COLOURS = ("#1a9850", "#91cf60", "#d9ef8b", "#fee08b", "#fc8d59", "#d73027"
 
 def spread(positions: Sequence[float], gap: float, lo: float = 0.0,
            hi: float = 1.0) -> np.ndarray:
-    """Move sorted 1-D label positions apart so neighbours are at least ``gap`` apart,
-    within ``[lo, hi]`` where possible, each as close to its wish as the others allow.
+    """Move 1-D label positions apart so neighbours are at least ``gap`` apart, within
+    ``[lo, hi]`` where that is possible, in the least-squares sense closest to the wishes
+    (order kept).
+
+    With ``z_i = p_i - i gap`` (sorted) the constraints are ``z`` non-decreasing and inside
+    ``[lo, hi - (n - 1) gap]``: the pool-adjacent-violators solution of the isotonic fit,
+    clipped to that interval, is the optimum (when the labels cannot fit, they start at
+    ``lo``).
 
     Examples
     --------
     >>> spread([0.5, 0.51, 0.52], 0.1).round(3).tolist()
     [0.41, 0.51, 0.61]
+    >>> spread([0.0, 0.0, 0.0, 1.0], 0.2).round(3).tolist()
+    [0.0, 0.2, 0.4, 1.0]
     """
     p = np.asarray(positions, dtype=float)
-    order = np.argsort(p)
-    want = p[order]
-    out = want.copy()
-    for _ in range(50):                     # pool adjacent violators: clusters move as one
-        clusters = [[0]]
-        for i in range(1, out.size):
-            if out[i] - out[clusters[-1][-1]] < gap - 1e-12:
-                clusters[-1].append(i)
-            else:
-                clusters.append([i])
-        if all(len(c) == 1 for c in clusters):
-            break
-        for c in clusters:
-            offsets = gap * np.arange(len(c))
-            start = np.mean(want[c] - offsets)
-            out[c] = start + offsets
-    if out.size and out[-1] > hi:
-        out -= min(out[-1] - hi, max(out[0] - lo, 0.0))
-    if out.size and out[0] < lo:
-        out += min(lo - out[0], max(hi - out[-1], 0.0))
-    result = np.empty_like(out)
-    result[order] = out
+    order = np.argsort(p, kind="stable")
+    offsets = gap * np.arange(p.size)
+    z = p[order] - offsets
+    blocks: list[list[float]] = []                 # [mean, count] of pooled neighbours
+    for value in z:
+        blocks.append([value, 1.0])
+        while len(blocks) > 1 and blocks[-2][0] > blocks[-1][0]:
+            (m2, c2), (m1, c1) = blocks.pop(), blocks.pop()
+            blocks.append([(m1 * c1 + m2 * c2) / (c1 + c2), c1 + c2])
+    fit = np.repeat([b[0] for b in blocks], [int(b[1]) for b in blocks])
+    top = hi - (p.size - 1) * gap if p.size else hi
+    fit = np.clip(fit, lo, max(top, lo))
+    result = np.empty_like(p)
+    result[order] = fit + offsets
     return result
 
 
