@@ -386,3 +386,29 @@ def test_pavement_runs_with_its_checks_on_and_shows_the_verdict():
     assert "Numerical checks" in render_html(report)
     with pytest.raises(SpecError, match="pavement.c: must be > 0"):
         parse_spec(text, source="spec.toml")
+
+
+def test_iso2631_numbers_of_the_report_from_their_definitions(default_report):
+    """Every case: a_w of each seat axis = sqrt(integral |W|² G df) of the response PSD
+    (Wk for z, We for roll rx and pitch ry: ISO 2631-1 clause 6.1, Annex A); a_v with the
+    seat-surface factors of clause 8.2.2 (k_z = 1, k_rx = 0.63 m/rad, k_ry = 0.40 m/rad,
+    typed from the standard); eVDV = 1.4 a_w T^¼ for the spec's 2 h (clause 6.3.2)."""
+    from randvib.ride import weighting
+
+    def a_w(res, output, name):
+        f = res.f
+        return np.sqrt(np.trapezoid(np.abs(weighting(name, f)) ** 2 * res.psd(output), f))
+
+    for c in default_report.cases:
+        res = c.analysis
+        z = a_w(res, "seat.accel", "Wk")
+        rx = a_w(res, "body.roll_accel", "We")
+        ry = a_w(res, "body.pitch_accel", "We")
+        assert c.seat.a_w["z"] == pytest.approx(z, rel=1e-3)
+        assert c.seat.a_w["rx"] == pytest.approx(rx, rel=1e-3)
+        assert c.seat.a_w["ry"] == pytest.approx(ry, rel=1e-3)
+        assert c.comfort_value == pytest.approx(np.sqrt(z ** 2 + (0.63 * rx) ** 2
+                                                        + (0.40 * ry) ** 2), rel=1e-3)
+        assert c.evdv == pytest.approx(1.4 * c.indices.weighted_accel_rms * 7200.0 ** 0.25,
+                                       rel=1e-12)
+        assert c.comfort in c.comfort_bands
