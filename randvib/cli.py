@@ -112,6 +112,7 @@ def _read_record(args):
             raise
         message = str(exc.args[0]) if exc.args else str(exc)
         if message.startswith(("column: ", "fs: ")):
+            message = message.replace("with column=", "with --column")
             raise ValueError(f"--{message}") from None
         raise ValueError(f"FILE: {message}") from None
 

@@ -287,7 +287,7 @@ def test_comfort_crest_factor_over_9_asks_for_the_additional_methods(tmp_path, c
 
 @pytest.mark.parametrize("argv, message", [
     (["--column", "nope"], "--column: "),
-    ([], "--column: "),                           # two data columns: which one?
+    ([], "choose one with --column"),              # two data columns: which one?
     (["--duration-h", "30"], "--duration-h: "),
     (["--fs", "-1"], "--fs: "),
     (["--template", "x.html"], "--template: "),

@@ -98,18 +98,26 @@ STRICT = DEFAULT_SPEC.replace("max_dlc = 0.333", "max_dlc = 0.2").replace(
     "max_liftoff_probability = 1e-3", "max_liftoff_probability = 1e-5")
 
 
-@pytest.mark.parametrize("source", ["default", "strict", "full_car.toml"])
+STROKE = DEFAULT_SPEC.replace("stroke_limit = 0.08", "stroke_limit = 0.04")
+
+
+@pytest.mark.parametrize("source", ["default", "strict", "stroke", "full_car.toml"])
 def test_summary_flags_exactly_the_cases_over_the_thresholds(source, default_report):
     if source == "default":
         report = default_report
     elif source == "strict":          # DLC 0.244-0.300 and lift-off 2e-5 of class C flagged
         report = build_report(parse_spec(STRICT), figures=False)
+    elif source == "stroke":          # a 40 mm travel limit: the rough-road cases flagged
+        report = build_report(parse_spec(STROKE), figures=False)
     else:                             # the heavy vehicle: lift-off on rough roads
         report = build_report(load_spec(EXAMPLES[0].with_name(source)), figures=False)
     th = report.results()["thresholds"]
     expected = {(c.road, round(c.speed_kmh)) for c in report.cases if _over_thresholds(c, th)}
     if source == "strict":
         assert expected == {("class C", 80), ("class C", 100), ("class C", 120)}
+    elif source == "stroke":
+        assert expected and all(road != "class A" for road, _ in expected)
+        assert all(any("stroke" in f for f in c.validity.flags) for c in report.flagged)
     elif source != "default":
         assert expected
     html = render_html(report)
