@@ -29,7 +29,8 @@ def analysis():
 @pytest.fixture(scope="module")
 def record():
     t = np.arange(0.0, 30.0, 1.0 / 200.0)
-    return evaluate(0.8 * np.sin(2 * np.pi * 4.0 * t), 200.0)
+    noise = 0.05 * np.random.default_rng(4).standard_normal(t.size)
+    return evaluate(0.8 * np.sin(2 * np.pi * 4.0 * t) + noise, 200.0)
 
 
 def _calls(analysis, record):
@@ -58,7 +59,8 @@ def _calls(analysis, record):
         "pavement_plot": (lambda ax: rp.pavement_plot(x, mean, std, ax=ax),
                           {"mean (static loads)": (x, 1e3 * mean)}),
         "profile_plot": (lambda ax: rp.profile_plot(prof, ax=ax), None),
-        "weighted_psd_plot": (lambda ax: rp.weighted_psd_plot(record, ax=ax), None),
+        "weighted_psd_plot": (lambda ax: rp.weighted_psd_plot(record, ax=ax),
+                              {"unweighted": (record.psd.f[1:], record.psd.psd[1:])}),
         "running_rms_plot": (lambda ax: rp.running_rms_plot(record, ax=ax), None),
     }
 
@@ -105,7 +107,8 @@ def test_draws_into_the_given_ax_and_returns_its_artists(name, analysis, record)
         ok = np.isfinite(ly)
         assert ok.sum() >= 0.5 * ly.size
         np.testing.assert_allclose(ly[ok], ys[ok], rtol=1e-12)
-        assert np.all(ys[~ok] <= 0.0)          # gaps only where a log axis cannot draw
+        # gaps only where a log axis cannot draw (<= 0) or 10 decades below the peak
+        assert np.all(ys[~ok] <= 1e-10 * np.nanmax(ys))
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -122,7 +125,7 @@ def test_without_ax_a_new_figure(name, analysis, record):
 
 
 @pytest.mark.parametrize("name", ["road_psd_plot", "frf_plot", "speed_plot", "comfort_plot",
-                                  "pavement_plot", "running_rms_plot"])
+                                  "pavement_plot", "running_rms_plot", "weighted_psd_plot"])
 def test_legend_does_not_cover_the_data(name, analysis, record):
     call, _ = _calls(analysis, record)[name]
     fig = Figure(figsize=(7.0, 4.0), layout="constrained")
@@ -193,3 +196,22 @@ def test_frf_of_outputs_of_two_units_is_refused(analysis):
     fig = Figure()
     with pytest.raises(ValueError, match="outputs"):
         rp.frf_plot(analysis, ["body.accel", "tire.W.force"], ax=fig.add_subplot())
+
+
+def test_weighted_psd_plot_cuts_the_welch_floor_and_accepts_records(record):
+    """A clean sine's Welch floor lies 30+ decades down; the axis shows 10 below the peak.
+    A bare record is analysed with the weighting asked for (same curve as the result's)."""
+    from randvib.comfort import Record
+
+    t = np.arange(0.0, 30.0, 1.0 / 200.0)
+    clean = evaluate(np.sin(2 * np.pi * 4.0 * t), 200.0)
+    art = rp.weighted_psd_plot(clean, ax=Figure().add_subplot())
+    lo, hi = art["ax"].get_ylim()
+    assert hi / lo == pytest.approx(3e10, rel=1e-9)
+    assert np.nanmin(art["psd"].get_ydata()) >= lo
+    rec = Record(np.sin(2 * np.pi * 4.0 * t), fs=200.0)
+    art2 = rp.weighted_psd_plot(rec, ax=Figure().add_subplot(), weighting="Wd")
+    assert art2["weighted"].get_label().startswith("Wd-weighted")
+    with pytest.raises(TypeError, match="result: expected"):
+        rp.weighted_psd_plot([1.0, 2.0])
+

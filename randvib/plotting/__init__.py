@@ -7,13 +7,13 @@ drew (a dict with ``"ax"`` and the artists). The report and the notebooks draw w
 * ride: :func:`comfort_plot` (ISO 2631-1 Annex C bands), :func:`speed_plot`,
   :func:`wheel_bars_plot`;
 * profiles: :func:`pavement_plot`, :func:`profile_plot`;
-* measured records: the weighted Welch PSD :func:`weighted_psd_plot`
-  (:func:`randvib.comfort.plot_weighted_psd`) and :func:`running_rms_plot`.
+* measured records: the weighted Welch PSD :func:`weighted_psd_plot` and
+  :func:`running_rms_plot`.
 """
 
-from ..comfort import plot_weighted_psd as weighted_psd_plot
 from .axes import legend_outside, log_axes, new_axes
 from .profiles import pavement_plot, profile_plot
+from .records import weighted_psd_plot
 from .ride import comfort_plot, running_rms_plot, speed_plot, spread, wheel_bars_plot
 from .spectra import frf_plot, group_by_unit, response_psd_plot, road_psd_plot
 from .units import axis_label, frf_unit, pretty_unit, psd_unit
