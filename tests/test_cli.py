@@ -361,3 +361,16 @@ def test_default_report_command_is_fast(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "all 15 cases within the model's validity" in out
     assert elapsed < 20.0
+
+
+def test_comfort_template_replaces_the_page(tmp_path, capsys):
+    csv_file = _sine_csv(tmp_path / "ride.csv", T=5.0)
+    tpl = tmp_path / "mine.html"
+    tpl.write_text("{% extends 'base.html' %}{% block body %}<p>a_w {{ results.a_w | round(3) }}"
+                   " m/s²; {{ figures | length }} figures</p>{% endblock %}")
+    out = tmp_path / "out"
+    assert main(["comfort", str(csv_file), "--column", "seat_z", "-o", str(out), "--template",
+                 str(tpl)]) == 0
+    html = (out / "comfort.html").read_text()
+    a_w = json.loads((out / "comfort.json").read_text())["a_w"]
+    assert f"<p>a_w {round(a_w, 3)} m/s²; 2 figures</p>" in html
