@@ -4,12 +4,11 @@ writes; user templates; a measured road; rendered in a real (headless) browser."
 
 import json
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
+from headless import probe_images, screenshot
 from scipy import stats
 
 import randvib as rv
@@ -261,69 +260,14 @@ def test_refuses_to_overwrite_a_foreign_directory(tmp_path):
     assert (tmp_path / "mine" / "report.html").exists()
 
 
-def _browser():
-    for name in ("chromium", "chromium-browser", "google-chrome", "chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-
-
-
-
-def _browser():
-    for name in ("chromium", "chromium-browser", "google-chrome", "chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-
-#: Injected into a COPY of the page (the page users get carries no script): once the page has
-#: loaded, count the images that decoded to a non-empty bitmap.
-PROBE = """<script>window.addEventListener("load", function () {
-  var imgs = Array.prototype.slice.call(document.images);
-  var ok = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; });
-  document.body.setAttribute("data-probe-total", imgs.length);
-  document.body.setAttribute("data-probe-loaded", ok.length);
-  document.body.setAttribute("data-probe-widths", imgs.map(function (i) {
-    return i.naturalWidth; }).join(","));
-});</script>"""
-
-
 def test_report_renders_in_a_real_browser(default_report_dir, default_report, tmp_path):
-    browser = _browser()
-    if browser is None:
-        pytest.skip("no browser could be found or installed here (.ci/run installs Debian's "
-                    "chromium); the HTML was not rendered")
-    page = (default_report_dir / "report.html").as_uri()
-    png = tmp_path / "page.png"
-    subprocess.run([browser, *FLAGS, f"--user-data-dir={tmp_path / 'p1'}",
-                    "--window-size=1200,3000", f"--screenshot={png}", page],
-                   check=True, capture_output=True, timeout=120)
-    import matplotlib.image as mpimg
-
-    img = mpimg.imread(png)
+    page = default_report_dir / "report.html"
+    img = screenshot(page, tmp_path / "page.png", tmp_path / "p1")
     assert img.shape[0] >= 3000 * 0.9 and img.shape[1] >= 1000
     rgb = img[..., :3]
     assert rgb.std() > 0.05                       # not a blank page
     assert (rgb.mean(axis=2) < 0.5).mean() > 0.005  # some dark ink (text, axes)
-    probe = tmp_path / "probe.html"
-    html = (default_report_dir / "report.html").read_text()
-    probe.write_text(html.replace("</body>", PROBE + "</body>"), encoding="utf-8")
-    dom = subprocess.run([browser, *FLAGS, f"--user-data-dir={tmp_path / 'p2'}",
-                          "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()],
-                         check=True, capture_output=True, text=True, timeout=120).stdout
-    total = int(re.search(r'data-probe-total="(\d+)"', dom).group(1))
-    loaded = int(re.search(r'data-probe-loaded="(\d+)"', dom).group(1))
-    widths = [int(w) for w in re.search(r'data-probe-widths="([\d,]*)"', dom).group(1).split(",")]
+    total, loaded, widths, _ = probe_images(page, tmp_path / "probe.html", tmp_path / "p2")
     assert total == len(default_report.figures) and loaded == total
     # figures drawn at their size in points (SVG): wider than the 522 px of old PNGs
     assert min(widths) >= 0.9 * 72 * 5.2 and max(widths) >= 72 * 7.5

@@ -24,6 +24,7 @@ from .iri import GoldenCarRun, SegmentIRI, hri, iri, mri
 from .joints import SHAPES, Joints
 from .measured import MeasuredRoad, SectionPSD, section_psd, welch_dof
 from .profile import ISOClassEstimate, Profile, estimate_iso_class, synthesize, welch_psd
+from .profile_analysis import DEFAULT_THRESHOLD, MIN_SECTION, ProfileAnalysis, analyse_profile
 from .psd import (
     GBT7031,
     ISO8608,
@@ -55,9 +56,11 @@ from .roughness import (
 from .wheels import WheelInputs, profile_inputs, wheel_inputs
 
 __all__ = [
+    "DEFAULT_THRESHOLD",
     "GBT7031",
     "ISO8608",
     "ISO_CLASS_MEANS",
+    "MIN_SECTION",
     "SHAPES",
     "BandLimitedPowerLaw",
     "Coherence",
@@ -80,6 +83,7 @@ __all__ = [
     "PiecewisePowerLaw",
     "PowerLaw",
     "Profile",
+    "ProfileAnalysis",
     "RationalCoherence",
     "RideNumber",
     "RoadPSD",
@@ -93,6 +97,7 @@ __all__ = [
     "Uncorrelated",
     "WheelInputs",
     "WheelPosition",
+    "analyse_profile",
     "butterworth_gain",
     "estimate_iso_class",
     "excitation",

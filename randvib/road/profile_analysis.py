@@ -1,0 +1,154 @@
+"""What a profile analyst reports for a measured road: IRI per segment (one continuous run per
+track), MRI and HRI for two tracks, the Ride Number, the localized-roughness scan, and the PSD
+and ISO 8608 class per section — in one call, as one result (what ``randvib profile`` writes).
+
+References: Sayers (1995) [sayers1995]; ASTM E1926-08 [astm_e1926]; ASTM E1489-08 [astm_e1489];
+ISO 8608:2016 [iso8608].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import check_positive
+from .iri import hri, iri, mri
+from .measured import SectionPSD, section_psd
+from .profile import Profile
+from .reference_car import SegmentIRI
+from .roughness import LocalizedRoughness, RideNumber, localized_roughness, ride_number
+
+__all__ = ["DEFAULT_THRESHOLD", "MIN_SECTION", "ProfileAnalysis", "analyse_profile"]
+
+#: Shortest default PSD section [m]: its Welch estimate (segments of at most an eighth)
+#: fits the class from about 0.3 cycles/m (twice its resolution) to 2.83 cycles/m.
+MIN_SECTION = 100.0
+
+#: Default localized-roughness threshold [m/km] (160 in/mi over the 25 ft = 7.6 m base length;
+#: an assumption — smoothness specifications set their own, pass it as ``threshold``).
+DEFAULT_THRESHOLD = 2.5
+
+
+@dataclass(frozen=True)
+class ProfileAnalysis:
+    """The roughness of a measured profile.
+
+    Attributes
+    ----------
+    profile : Profile
+    segment_length : float
+        Segment length of the IRI table [m].
+    iri : tuple of SegmentIRI
+        Per track: IRI [m/km] of each segment of one continuous run.
+    mri, hri : SegmentIRI or None
+        Mean of the two tracks' IRI and the half-car index [m/km] (two-track profiles).
+    ride_number : RideNumber
+        Ride Number (0-5) per segment, of all tracks together.
+    localized : tuple of LocalizedRoughness
+        Per track: continuous IRI over the base length and its exceedances.
+    sections : tuple of tuple of SectionPSD
+        Per track: Welch PSD (one-sided per cycle/m) and ISO 8608 class per section.
+    """
+
+    profile: Profile
+    segment_length: float
+    iri: tuple[SegmentIRI, ...]
+    mri: SegmentIRI | None
+    hri: SegmentIRI | None
+    ride_number: RideNumber
+    localized: tuple[LocalizedRoughness, ...]
+    sections: tuple[tuple[SectionPSD, ...], ...]
+
+    @property
+    def tracks(self) -> tuple[str, ...]:
+        """Track names: the profile's column names, else ``track 1``, ``track 2``."""
+        names = self.profile.meta.get("columns") if self.profile.meta else None
+        n = self.profile.heights.shape[0]
+        if names and len(names) >= n:
+            return tuple(str(s) for s in list(names)[-n:])
+        return tuple(f"track {j + 1}" for j in range(n))
+
+    def to_dict(self) -> dict:
+        """Plain data (lists and floats) for JSON: every number the report shows."""
+        def seg(s):
+            return None if s is None else {"start_m": s.start.tolist(), "end_m": s.end.tolist(),
+                                           "iri_m_per_km": s.iri.tolist(),
+                                           "overall_m_per_km": float(s.overall)}
+        rn = self.ride_number
+        return {
+            "length_m": float(self.profile.x[-1] - self.profile.x[0]),
+            "dx_m": self.profile.dx,
+            "tracks": list(self.tracks),
+            "segment_length_m": self.segment_length,
+            "iri": {t: seg(s) for t, s in zip(self.tracks, self.iri, strict=True)},
+            "mri": seg(self.mri), "hri": seg(self.hri),
+            "ride_number": {"start_m": rn.start.tolist(), "end_m": rn.end.tolist(),
+                            "rn": np.atleast_1d(rn.rn).tolist()},
+            "localized_roughness": {
+                t: {"base_length_m": s.base_length, "threshold_m_per_km": s.threshold,
+                    "total_length_m": s.total_length,
+                    "exceedances": [{"start_m": e.start, "end_m": e.end, "length_m": e.length,
+                                     "peak_m_per_km": e.peak} for e in s.exceedances]}
+                for t, s in zip(self.tracks, self.localized, strict=True)},
+            "sections": {
+                t: [{"start_m": s.start, "end_m": s.end, "iso_class": s.iso.road_class,
+                     "Gd0_m3": s.iso.Gd0, "dof": s.dof} for s in secs]
+                for t, secs in zip(self.tracks, self.sections, strict=True)},
+        }
+
+
+def analyse_profile(profile: Profile, segment_length: float = 100.0, *,
+                    threshold: float = DEFAULT_THRESHOLD, base_length: float = 7.6,
+                    section_length: float | None = None) -> ProfileAnalysis:
+    """IRI per segment, MRI/HRI, Ride Number, localized roughness and PSD per section.
+
+    Parameters
+    ----------
+    profile : Profile
+        A measured (or synthesized) profile, e.g. from :func:`~randvib.road.read_profile_csv`
+        or :func:`~randvib.road.read_erd`; one or two tracks.
+    segment_length : float
+        Length of the reporting segments [m] (default 100 m; 160.9 m = 0.1 mi).
+    threshold : float
+        Localized-roughness threshold [m/km] (default :data:`DEFAULT_THRESHOLD`).
+    base_length : float
+        Base length of the continuous IRI [m] (default 7.6 m = 25 ft).
+    section_length : float, optional
+        Length of the PSD sections [m] (default: ``segment_length`` but at least
+        :data:`MIN_SECTION` = 100 m, so that the class fit reaches down to about 0.3 cycles/m;
+        the whole profile when it is shorter). Each section's fitted band is in
+        ``sections[j][i].iso.n_band``.
+
+    Returns
+    -------
+    ProfileAnalysis
+
+    Examples
+    --------
+    >>> from randvib.road import ISO8608, synthesize
+    >>> prof = synthesize(ISO8608("C", n_min=0.011, n_max=2.83), 400.0, 0.1, rng=3)
+    >>> res = analyse_profile(prof, 100.0)
+    >>> len(res.iri[0]), res.sections[0][0].iso.road_class
+    (4, 'C')
+    """
+    if not isinstance(profile, Profile):
+        raise TypeError(f"profile: must be a randvib Profile, got {type(profile).__name__}")
+    L = check_positive("segment_length", segment_length)
+    h, dx = profile.heights, profile.dx
+    start = float(profile.x[0])
+    segs = tuple(iri(t, dx, L, start=start) for t in h)
+    two = h.shape[0] == 2
+    mri_ = mri(h[0], h[1], dx, L) if two else None
+    hri_ = hri(h[0], h[1], dx, L) if two else None
+    rn = ride_number(h if two else h[0], dx, L)
+    loc = tuple(localized_roughness(t, dx, threshold=threshold, base_length=base_length)
+                for t in h)
+    sec_len = section_length if section_length is not None else max(L, MIN_SECTION)
+    sections = []
+    for t in h:
+        try:
+            sections.append(tuple(section_psd(t, dx, sec_len, x0=start)))
+        except ValueError:
+            sections.append(tuple(section_psd(t, dx, None, x0=start)))
+    return ProfileAnalysis(profile, L, segs, mri_, hri_, rn, loc, tuple(sections))
