@@ -6,14 +6,15 @@ drew (a dict with ``"ax"`` and the artists). The report and the notebooks draw w
   (:func:`group_by_unit` puts outputs of one unit on one axes);
 * ride: :func:`comfort_plot` (ISO 2631-1 Annex C bands), :func:`speed_plot`,
   :func:`wheel_bars_plot`;
-* profiles: :func:`pavement_plot`, :func:`profile_plot`; roughness of a measured profile:
-  :func:`iri_segments_plot`, :func:`localized_roughness_plot`, :func:`section_psd_plot`;
+* profiles: :func:`pavement_plot`, :func:`strain_plot`, :func:`profile_plot`; roughness of a
+  measured profile: :func:`iri_segments_plot`, :func:`localized_roughness_plot`,
+  :func:`section_psd_plot`;
 * measured records: the weighted Welch PSD :func:`weighted_psd_plot` and
   :func:`running_rms_plot`.
 """
 
 from .axes import legend_outside, log_axes, new_axes
-from .profiles import pavement_plot, profile_plot
+from .profiles import pavement_plot, profile_plot, strain_plot
 from .records import weighted_psd_plot
 from .ride import comfort_plot, running_rms_plot, speed_plot, spread, wheel_bars_plot
 from .roughness import iri_segments_plot, localized_roughness_plot, section_psd_plot
@@ -41,6 +42,7 @@ __all__ = [
     "section_psd_plot",
     "speed_plot",
     "spread",
+    "strain_plot",
     "weighted_psd_plot",
     "wheel_bars_plot",
 ]

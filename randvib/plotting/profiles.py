@@ -51,6 +51,45 @@ def pavement_plot(x, mean, std, ax=None, *, k: float = 2.0) -> dict:
     return {"ax": ax, "mean": line, "band": band, "legend": legend_outside(ax)}
 
 
+def strain_plot(x, mean, std, ax=None, *, label: str = "strain", k: float = 2.0) -> dict:
+    """A pavement strain under a moving vehicle [µε] (tension +): mean and mean ± k σ.
+
+    Parameters
+    ----------
+    x : array_like
+        Positions in the moving frame [m] (forward +).
+    mean, std : array_like
+        Mean and standard deviation of the strain [-] (tension positive).
+    label : str
+        What the strain is (the axis label), e.g. ``"horizontal strain, bottom of AC"``.
+    k : float
+        Width of the band in standard deviations.
+
+    Returns
+    -------
+    dict
+        ``"ax"``, ``"mean"`` (Line2D), ``"band"`` (PolyCollection), ``"legend"``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> art = strain_plot([0.0, 1.0], [1e-4, 5e-5], [1e-5, 1e-5], label="strain_x")
+    >>> art["ax"].get_ylabel()
+    'strain_x [µε] (tension +)'
+    """
+    x, m, s = (np.asarray(a, dtype=float) for a in (x, mean, std))
+    ax = new_axes(ax)
+    (line,) = ax.plot(x, 1e6 * m, color="C1", label="mean (static loads)")
+    band = ax.fill_between(x, 1e6 * (m - k * s), 1e6 * (m + k * s), color="C1", alpha=0.25,
+                           label=f"mean ± {k:g}σ")
+    ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_xlabel("x in the moving frame [m] (forward +)")
+    ax.set_ylabel(f"{label} [µε] (tension +)")
+    ax.grid(True, alpha=0.35)
+    return {"ax": ax, "mean": line, "band": band, "legend": legend_outside(ax)}
+
+
 def profile_plot(profile, ax=None, *, max_points: int = 4000) -> dict:
     """Road elevation [mm] against distance [m] of every track of a profile.
 

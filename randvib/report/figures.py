@@ -192,8 +192,31 @@ def _validity_figures(report) -> list[ReportFigure]:
     return [limits, bars]
 
 
+def _layered_figure(report) -> ReportFigure:
+    from matplotlib.figure import Figure
+
+    p = report.pavement
+    fig = Figure(figsize=(7.5, 8.4), layout="constrained")
+    ax1, ax2, ax3 = fig.subplots(3, 1, sharex=True)
+    rp.pavement_plot(p["x"], p["deflection_mean"], p["deflection_std"], ax=ax1)
+    rp.strain_plot(p["x"], p["strain_t_mean"], p["strain_t_std"], ax=ax2,
+                   label=f"ε_x, bottom of {p['asphalt_layer']}")
+    rp.strain_plot(p["x"], p["strain_v_mean"], p["strain_v_std"], ax=ax3,
+                   label=f"ε_z, top of {p['subgrade_layer']}")
+    for ax in (ax1, ax2):
+        ax.set_xlabel("")
+    return ReportFigure("pavement", "Layered pavement in the moving frame",
+                        f"Surface deflection, horizontal strain at the bottom of "
+                        f"{p['asphalt_layer']} and vertical strain on top of "
+                        f"{p['subgrade_layer']} along the wheel path y = {p['track_y']:g} m "
+                        f"under the vehicle on {p['road']} at {3.6 * p['speed']:.0f} km/h: "
+                        "mean (static loads) and mean ± 2σ.", fig)
+
+
 def _pavement_figure(report) -> ReportFigure:
     p = report.pavement
+    if p.get("kind") == "layered":
+        return _layered_figure(report)
     fig, (ax,) = _figure(7.5, 3.6)
     rp.pavement_plot(p["x"], p["mean"], p["std"], ax=ax)
     return ReportFigure("pavement", "Pavement response in the moving frame",

@@ -363,10 +363,26 @@ def _timedomain_data(table, road: dict, err: Reporter) -> dict | None:
 def _pavement_data(table, err: Reporter) -> dict | None:
     if table is None:
         return None
-    known_keys(table_of(table, "pavement", err), SCHEMA["pavement"], "pavement.", err)
+    table = table_of(table, "pavement", err)
+    kind = string(table.get("type", "beam"), "pavement.type", err, choices=("beam", "layered"))
+    own = SCHEMA[f"pavement.{kind}"]
+    known_keys(table, {**SCHEMA["pavement"], **own}, "pavement.", err,
+               context=f"type = {kind!r}")
+    out = {"type": kind}
+    for k in ("x_min", "x_max"):
+        if k in table:
+            out[k] = number(table[k], f"pavement.{k}", err)
+    if "x_min" in out and "x_max" in out and out["x_max"] <= out["x_min"]:
+        err("pavement.x_max", f"must be > x_min={out['x_min']}, got {out['x_max']}")
+    body = {k: v for k, v in table.items() if k in own}
+    out.update(_beam_data(body, err) if kind == "beam" else _layered_data(body, err))
+    return out
+
+
+def _beam_data(table: dict, err: Reporter) -> dict:
     out = {}
     for k, value in table.items():
-        kind = SCHEMA["pavement"][k].type
+        kind = SCHEMA["pavement.beam"][k].type
         out[k] = number(value, f"pavement.{k}", err, positive=kind == "number > 0",
                          nonneg=kind == "number >= 0")
     for k in ("EI", "m", "k"):
@@ -375,8 +391,29 @@ def _pavement_data(table, err: Reporter) -> dict | None:
     if out.get("c", 0.0) == 0.0:
         err("pavement.c", "must be > 0: an undamped beam's response to the fluctuating wheel "
                           "loads has free waves that no wavenumber grid resolves")
-    if "x_min" in out and "x_max" in out and out["x_max"] <= out["x_min"]:
-        err("pavement.x_max", f"must be > x_min={out['x_min']}, got {out['x_max']}")
+    return out
+
+
+def _layered_data(table: dict, err: Reporter) -> dict:
+    keys = SCHEMA["pavement.layered"]
+    out = {k: key.default for k, key in keys.items() if key.default is not None}
+    out["preset"] = string(table.get("preset", out["preset"]), "pavement.preset", err,
+                           choices=("three_layer_asphalt", "heavy_vehicle_paper_structure"))
+    if "viscoelastic" in table:
+        if not isinstance(table["viscoelastic"], bool):
+            err("pavement.viscoelastic", f"must be true or false, got "
+                                         f"{show(table['viscoelastic'])}")
+        if out["preset"] != "three_layer_asphalt":
+            err("pavement.viscoelastic", "only for preset = 'three_layer_asphalt'")
+        out["viscoelastic"] = table["viscoelastic"]
+    if "points" in table:
+        out["points"] = integer(table["points"], "pavement.points", err, minimum=5)
+    for k in ("asphalt_layer", "subgrade_layer"):
+        if k in table:
+            out[k] = string(table[k], f"pavement.{k}", err)
+    if "damage_frequency" in table:
+        out["damage_frequency"] = number(table["damage_frequency"], "pavement.damage_frequency",
+                                         err, positive=True)
     return out
 
 

@@ -72,7 +72,8 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "road": Key("table", "the roads (required)"),
         "analysis": Key("table", "speeds, frequency grid and plotted outputs"),
         "timedomain": Key("table", "optional time-vs-frequency cross-check"),
-        "pavement": Key("table", "optional beam-on-foundation pavement under the vehicle"),
+        "pavement": Key("table", "optional pavement under the vehicle (a beam on a foundation, "
+                        "or a layered pavement with its damage per pass)"),
         "validity": Key("table", "thresholds beyond which the linear model is not trusted"),
         "comfort": Key("table", "ISO 2631-1 exposure of the report's comfort section"),
         "sweep": Key("table", "the trade study of `randvib sweep`"),
@@ -168,15 +169,34 @@ SCHEMA: dict[str, dict[str, Key]] = {
                                     "km/h"),
                    "road": Key("string or integer", "road class (or index) to simulate "
                                "(default: the middle case's)")},
-    "pavement": {"EI": Key("number > 0", "bending stiffness", "N m²"),
-                 "m": Key("number > 0", "mass per length", "kg/m"),
-                 "k": Key("number > 0", "foundation modulus", "N/m²"),
-                 "c": Key("number > 0", "foundation damping (required: an undamped beam has "
-                          "no finite moving-frame response to fluctuating loads)", "N s/m²"),
-                 "shear": Key("number >= 0", "Pasternak shear stiffness", "N", 0.0),
-                 "fibre": Key("number > 0", "strain fibre distance", "m"),
-                 "x_min": Key("number", "first point in the moving frame", "m"),
-                 "x_max": Key("number > x_min", "last point in the moving frame", "m")},
+    "pavement": {"type": Key("string", "beam (a beam on a Kelvin/Pasternak foundation) | "
+                             "layered (a layered elastic or viscoelastic pavement)", "", "beam"),
+                 "x_min": Key("number", "first point in the moving frame (default 3 m behind "
+                              "the last axle)", "m"),
+                 "x_max": Key("number > x_min", "last point in the moving frame (default 3 m "
+                              "ahead of the first axle)", "m")},
+    "pavement.beam": {
+        "EI": Key("number > 0", "bending stiffness", "N m²"),
+        "m": Key("number > 0", "mass per length", "kg/m"),
+        "k": Key("number > 0", "foundation modulus", "N/m²"),
+        "c": Key("number > 0", "foundation damping (required: an undamped beam has "
+                 "no finite moving-frame response to fluctuating loads)", "N s/m²"),
+        "shear": Key("number >= 0", "Pasternak shear stiffness", "N", 0.0),
+        "fibre": Key("number > 0", "strain fibre distance", "m")},
+    "pavement.layered": {
+        "preset": Key("string", "three_layer_asphalt (Levenberg's AC/base/subgrade) | "
+                      "heavy_vehicle_paper_structure (the seven layers on bedrock)", "",
+                      "three_layer_asphalt"),
+        "viscoelastic": Key("boolean", "three_layer_asphalt: the asphalt from its creep "
+                            "compliance instead of 3000 MPa", "", False),
+        "points": Key("integer >= 5", "points along the wheel path in the moving frame", "",
+                      41),
+        "asphalt_layer": Key("string", "layer at whose bottom the tensile strain (fatigue) is "
+                             "taken (default: the preset's lowest asphalt layer)"),
+        "subgrade_layer": Key("string", "layer on whose top the vertical strain (rutting) is "
+                              "taken", "", "subgrade"),
+        "damage_frequency": Key("number > 0", "frequency at which the asphalt modulus |E*| of "
+                                "the fatigue law is taken", "Hz", 10.0)},
     "validity": {
         "max_dlc": Key("number > 0", "largest dynamic load coefficient sigma_P/P0 of a valid "
                        "case (1/3: lift-off needs a 3 sigma load)", "1", 0.333),
