@@ -144,8 +144,9 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
 
     Parameters
     ----------
-    vehicle : VehicleModel
-        A library or assembled model.
+    vehicle : VehicleModel or ClosedLoop
+        A library or assembled model, or an active suspension
+        (:class:`randvib.active.ClosedLoop`).
     road : RoadPSD
         Road PSD ``Gd(n)`` (one-sided per cycle/m), e.g. ``rv.road.ISO8608("C")``.
     speed : float
@@ -171,6 +172,10 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     >>> round(res.rms("tire.W.force"))         # N
     14097
     """
+    if not isinstance(vehicle, VehicleModel) and hasattr(vehicle, "plant"):
+        # a closed loop (randvib.active.ClosedLoop) runs the same pipeline on its own FRF
+        return vehicle.analyze(road, speed, f, coherence=coherence, outputs=outputs,
+                               check_grid=check_grid)
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
     if not isinstance(road, RoadPSD):

@@ -73,6 +73,17 @@ REFERENCES: dict[str, str] = {
                 "Fatigue 14(2):121–135.",
     "wirsching1980": 'P. H. Wirsching, M. C. Light (1980), "Fatigue under wide band random '
                      'stresses", Journal of the Structural Division (ASCE) 106(7):1593–1607.',
+    # ---- active and semi-active suspension
+    "karnopp1974": 'D. Karnopp, M. J. Crosby, R. A. Harwood (1974), "Vibration control using '
+                   'semi-active force generators", Journal of Engineering for Industry (ASME) '
+                   "96(2):619–626.",
+    "valasek1997": 'M. Valášek, M. Novák, Z. Šika, O. Vaculín (1997), "Extended ground-hook — '
+                   'new concept of semi-active control of truck\'s suspension", Vehicle System '
+                   "Dynamics 27(5–6):289–303.",
+    "hrovat1997": 'D. Hrovat (1997), "Survey of advanced suspension developments and related '
+                  'optimal control applications", Automatica 33(10):1781–1817.',
+    "nabeya1951": 'S. Nabeya (1951), "Absolute moments in 2-dimensional normal distribution", '
+                  "Annals of the Institute of Statistical Mathematics 3(1):2–6.",
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
                  "Hall.",
 }

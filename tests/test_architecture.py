@@ -65,7 +65,7 @@ def layer_of(module: str) -> str:
              "vehicles": "Vehicle", "road": "Road", "timedomain": "TimeDomain",
              "pavement": "Pavement", "analysis": "Analysis", "indices": "Analysis",
              "ride": "Analysis", "iso2631": "Analysis", "comfort": "Analysis",
-             "fatigue": "Analysis", "divergence": "Analysis", "periodic": "Analysis",
+             "fatigue": "Analysis", "divergence": "Analysis", "periodic": "Analysis", "active": "Analysis",
              "sweep": "Studies", "batched": "Studies", "sweep_result": "Studies",
              "cli": "Face", "specs": "Face",
              "report": "Face", "plotting": "Face", "__init__": "Face", "_version": "Base",

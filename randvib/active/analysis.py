@@ -1,0 +1,165 @@
+"""Frequency-domain analysis of a closed loop on a rough road, with its infinite variances.
+
+The same pipeline as :func:`randvib.analyze` (road excitation, FRF, ``G_y = H G_in H^H``) on
+the FRF of a :class:`~randvib.active.closed_loop.ClosedLoop`. Which variances are infinite in
+theory is decided as for a passive vehicle: where the road has no band limit, the exact
+response a decade beyond the closed-loop dynamics gives the exponent ``e`` of ``G_y ~ f^e``;
+the variance diverges at high frequency when ``e >= -1`` and at low frequency when
+``e <= -1``. Closed-loop poles on the imaginary axis make the outputs they reach infinite.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_frequency_grid, check_speed
+from ..analysis import Analysis, default_f_max, default_frequency_grid
+from ..divergence import check_input_coverage
+from ..road.coherence import FullyCorrelated
+from ..road.excitation import excitation
+from ..road.psd import RoadPSD
+from ..spectra import Divergence, Spectrum
+from ..vehicle.frf import MIN_POINTS_PER_BAND, UNDAMPED, half_power_points
+from ..warnings import GridResolutionWarning, warn
+
+__all__ = ["analyze_closed_loop", "closed_loop_divergences"]
+
+_POINTS = 17                # points per far band (a decade)
+_ZERO = 1e-14               # far PSD below this share of the independent-input one: vanishes
+
+
+def analyze_closed_loop(loop, road: RoadPSD, speed: float = 20.0, f=None, *, coherence=None,
+                        outputs=None, check_grid: bool = True) -> Analysis:
+    """Response spectra of a closed loop driven at ``speed`` over ``road``.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+    road : RoadPSD
+        One-sided per cycle/m.
+    speed : float
+        [m/s].
+    f : array_like, optional
+        Frequencies [Hz]; by default the grid :func:`randvib.analyze` would use, built on the
+        closed-loop poles.
+    coherence : Coherence, optional
+        Between the tracks (default fully correlated).
+    outputs : sequence of str, optional
+        Default all of ``loop.outputs``.
+    check_grid : bool
+        Warn when the grid under-resolves a closed-loop pole.
+
+    Returns
+    -------
+    Analysis
+        With ``vehicle`` the closed loop.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> car = rv.vehicles.quarter_car()
+    >>> loop = rv.active.skyhook(car, 8000.0)
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> res = rv.analyze(loop, road, 20.0)
+    >>> bool(res.rms("body.accel") < rv.analyze(car, road, 20.0).rms("body.accel"))
+    True
+    """
+    if not isinstance(road, RoadPSD):
+        raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
+    v = check_speed(speed)
+    if f is None:
+        top = default_f_max(loop)
+        if road.n_max is not None:
+            top = max(top, min(1.05 * road.n_max * v, 1000.0))
+        bottom = 0.05 if road.n_min is None else min(0.05, 0.95 * road.n_min * v)
+        f = default_frequency_grid(loop, f_min=bottom, f_max=top)
+    else:
+        f = as_frequency_grid(f)
+    check_input_coverage(road, f, v)
+    coherence = FullyCorrelated() if coherence is None else coherence
+    S_in = excitation(road, f, v, loop.wheel_positions, coherence=coherence)
+    H = loop.frf(f, outputs)
+    if check_grid:
+        check_loop_grid(loop, f)
+    spectrum = Spectrum.from_frf(f, H.H, S_in, H.outputs, H.units)
+    spectrum = spectrum.with_divergences(
+        closed_loop_divergences(loop, road, coherence, v, H.outputs))
+    return Analysis(loop, road, coherence, v, f, H, S_in, spectrum, outputs)
+
+
+def check_loop_grid(loop, f: np.ndarray, *, min_points: int = MIN_POINTS_PER_BAND) -> list[str]:
+    """Warn (:class:`~randvib.warnings.GridResolutionWarning`) for every closed-loop pole
+    inside the grid whose half-power band ``f_n (1 +- zeta)`` holds < ``min_points``."""
+    modes = loop.modes()
+    counts = half_power_points(modes.frequency_hz, modes.damping_ratio, f)
+    messages = []
+    for fn, zeta, count in zip(modes.frequency_hz, modes.damping_ratio, counts, strict=True):
+        if 0 <= count < min_points:
+            msg = (f"f: the grid has {count} point(s) across the half-power band of the "
+                   f"{fn:.4g} Hz closed-loop pole (zeta={zeta:.3g}); use at least "
+                   f"{min_points} (e.g. a finer or geometric grid)")
+            warn(msg, GridResolutionWarning)
+            messages.append(msg)
+    return messages
+
+
+def _slope(f: np.ndarray, G: np.ndarray) -> np.ndarray:
+    """Log-log slope between the means of the first and last third of a band (..., nf)."""
+    k = max(len(f) // 3, 1)
+    lo, hi = G[..., :k].mean(axis=-1), G[..., -k:].mean(axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.log(hi / lo) / (np.log(f[-k:]).mean() - np.log(f[:k]).mean())
+
+
+def _far_bands(loop, speed: float) -> dict[str, np.ndarray]:
+    fn = loop.modes().frequency_hz
+    fn = fn[np.isfinite(fn) & (fn > 0)]
+    xs = np.array([w[1] for w in loop.wheel_positions])
+    ys = np.array([w[2] for w in loop.wheel_positions])
+    scale = max(float(np.ptp(xs)), float(np.ptp(ys)), 0.1)
+    f_lo = 0.01 * min(float(fn.min()) if fn.size else 1.0, speed / scale)
+    f_hi = 20.0 * (float(fn.max()) if fn.size else 1.0)
+    return {"low": np.geomspace(f_lo / 10.0, f_lo, _POINTS),
+            "high": np.geomspace(f_hi, 10.0 * f_hi, _POINTS)}
+
+
+def closed_loop_divergences(loop, road, coherence, speed: float,
+                            labels) -> dict[str, Divergence]:
+    """The outputs among ``labels`` whose variance is infinite in theory, with the reason
+    (``{label: Divergence}``; see the module docstring)."""
+    labels = list(labels)
+    out: dict[str, Divergence] = {}
+    slopes = dict(zip(("low", "high"), road.tail_slopes(), strict=True))
+    for where, f in _far_bands(loop, speed).items():
+        s = slopes[where]
+        if s is None or not np.isfinite(s):
+            continue
+        L = excitation(road, f, speed, loop.wheel_positions, coherence=coherence).factor
+        G_road = np.sum(np.abs(L) ** 2, axis=(0, 1)) / L.shape[0]
+        if not np.all(G_road > 0):
+            continue
+        H = loop.frf(f, labels).H                                        # (nf, p, N)
+        G_y = np.sum(np.abs(np.einsum("fpj,jrf->prf", H, L)) ** 2, axis=1)
+        reference = np.sum(np.abs(H) ** 2, axis=2).T * G_road            # independent inputs
+        vanishes = G_y.mean(axis=-1) <= _ZERO * reference.mean(axis=-1)
+        k = (_slope(f, G_y) - _slope(f, G_road)) / 2.0
+        k = np.where(np.abs(k - np.round(k)) < 0.1, np.round(k), k)
+        exponent = 2.0 * k + s
+        diverging = (exponent >= -1.0 - 1e-9) if where == "high" else (exponent <= -1.0 + 1e-9)
+        for row in np.flatnonzero(diverging & ~vanishes):
+            label = labels[row]
+            out[label] = Divergence(
+                f"{label}: infinite variance — the road PSD (~ n^{s:.3g}) has no "
+                f"{'upper' if where == 'high' else 'lower'} band limit and the closed-loop "
+                f"{label} follows the road height times f^{k[row]:.3g} at "
+                f"{where} frequency (PSD ~ f^{exponent[row]:.3g}); band-limit the road "
+                f"({'n_max' if where == 'high' else 'n_min'})", where, float(exponent[row]))
+    modes = loop.modes()
+    undamped = modes.frequency_hz[np.abs(modes.damping_ratio) < UNDAMPED]
+    for fn in undamped:
+        for label in labels:
+            out[label] = Divergence(
+                f"{label}: infinite variance — the closed loop has an undamped pole at "
+                f"{fn:.4g} Hz (on the imaginary axis); change the gains", "mode",
+                frequency=float(fn))
+    return out
