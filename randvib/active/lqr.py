@@ -6,7 +6,7 @@ above ``n_c v`` its PSD falls as ``f^-2``, the ISO 8608 roughness with waviness 
 flat (Hrovat 1997 [hrovat1997], §3; the filtered-white-noise road of Xia et al. 2015
 [xia2015]). With the states ``x = [xi, q, q']`` of the plant (the wheels' filters side by side,
 independent: wheelbase delays and track coherence are left to the analysis), the design
-minimises ``E[sum_i w_i y_i² + u^T R u]`` for outputs ``y = C x + D_u u`` (the road-velocity
+minimises ``E[sum_i w_i y_i² + u^T R u]`` for outputs ``y = C x + D_u u`` (the white-noise
 feedthrough, which no control can change, is left out), i.e. ``control.lqr`` with
 ``Q = C^T W C``, ``N = C^T W D_u``, ``R + D_u^T W D_u``. The law ``u = -K x`` is full-state
 feedback, road heights included (an idealisation: a real design needs an observer or
@@ -131,13 +131,17 @@ def lqr_design(vehicle, weights: Mapping[str, float], *, force_weight: float,
         raise ValueError("weights: at least one output weight is needed, got none")
     names = list(weights)
     w = np.array([check_nonnegative(f"weights[{s!r}]", weights[s]) for s in names])
-    A, _, B_u, C, _, D_u = plant.matrices(plant.signals.take(names))
-    Nw = len(vehicle.wheels)
-    A = A.copy()
-    A[:Nw, :Nw] = -a * np.eye(Nw)
+    A, B_r, B_u, C, D_r, D_u = plant.matrices(plant.signals.take(names))
+    # the road velocity is xi' = -a xi + w: it enters the dynamics (through the tire
+    # damping) and the outputs (tire force, accelerations) as -a xi
+    S = np.zeros((len(vehicle.wheels), A.shape[0]))
+    S[:, :len(vehicle.wheels)] = np.eye(len(vehicle.wheels))
+    A = A - a * B_r @ S
+    C = C - a * D_r @ S
     W = np.diag(w)
     Q, Ncross = C.T @ W @ C, C.T @ W @ D_u
     R = r * np.eye(len(acts)) + D_u.T @ W @ D_u
+    Q, R = 0.5 * (Q + Q.T), 0.5 * (R + R.T)          # exactly symmetric (round-off)
     K, _, _ = control.lqr(A, B_u, Q, R, Ncross)
     K = np.asarray(K, dtype=float)
     loop = ClosedLoop(vehicle, acts, -K, plant.state_labels, name=f"{vehicle.name} (LQR)")
