@@ -100,7 +100,7 @@ class ClosedLoop:
     ('actuator.W.vel', 'actuator.W.force')
     >>> H = loop.frf([1.0], ["actuator.W.force"]).H[0, 0, 0]     # N per m of road at 1 Hz
     >>> round(abs(H))
-    31224
+    34967
     """
 
     def __init__(self, vehicle, actuators, controller, measurements: Sequence[str], *,

@@ -80,7 +80,7 @@ def as_controller(controller, n_measurements: int, n_actuators: int) -> Controll
 
     if isinstance(controller, control.TransferFunction):
         _check_proper(controller)
-        controller = control.ss(controller)
+        controller = _realise(controller)
     if isinstance(controller, control.StateSpace):
         if controller.dt not in (0, None):
             raise ValueError(f"controller: must be continuous time, got dt={controller.dt!r}")
@@ -101,6 +101,28 @@ def as_controller(controller, n_measurements: int, n_actuators: int) -> Controll
         if not np.all(np.isfinite(x)):
             raise ValueError(f"controller: its {nm} matrix has NaN or infinite entries")
     return Controller(A, B, C, D)
+
+
+def _realise(tf):
+    """A state-space realisation of a proper transfer-function matrix without Slycot: each
+    entry realised as SISO, the realisations side by side (not minimal: fine for FRFs and
+    closed loops)."""
+    import control
+
+    if tf.ninputs == 1 and tf.noutputs == 1:
+        return control.ss(tf)
+    blocks = [(i, j, control.ss(control.tf(tf.num[i][j], tf.den[i][j])))
+              for i in range(tf.noutputs) for j in range(tf.ninputs)]
+    n = sum(b.nstates for _, _, b in blocks)
+    A, B = np.zeros((n, n)), np.zeros((n, tf.ninputs))
+    C, D = np.zeros((tf.noutputs, n)), np.zeros((tf.noutputs, tf.ninputs))
+    k = 0
+    for i, j, b in blocks:
+        s = slice(k, k + b.nstates)
+        A[s, s], B[s, j], C[i, s] = b.A, b.B[:, 0], b.C[0]
+        D[i, j] = b.D[0, 0]
+        k += b.nstates
+    return control.ss(A, B, C, D)
 
 
 def _check_proper(tf) -> None:

@@ -32,7 +32,8 @@ class ActuatorPower:
     velocity_rms : float
         RMS relative velocity [m/s].
     correlation : float
-        Correlation coefficient of force and velocity [-].
+        Correlation coefficient of force and velocity [-] (NaN, undefined, when a variance
+        is infinite: the spectrum then warns with the reason).
     mean_power : float
         ``E[u v]`` [W] (> 0: delivered to the car on average).
     mean_absolute_power : float
