@@ -4,7 +4,18 @@ Conventions: SI units; one-sided PSDs per Hz (per cycle/m in space); time depend
 ``e^{+i omega t}``; response spectra ``G_y = H G_in H^H``. See the README for a tour.
 """
 
-from . import active, fatigue, pavement, periodic, ride, road, timedomain, vehicle, vehicles, warnings
+from . import (
+    active,
+    fatigue,
+    pavement,
+    periodic,
+    ride,
+    road,
+    timedomain,
+    vehicle,
+    vehicles,
+    warnings,
+)
 from ._budget import WorkTooLargeError, memory_limit, set_memory_limit
 from ._version import __version__
 from .analysis import Analysis, analyze, default_frequency_grid

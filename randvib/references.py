@@ -82,6 +82,8 @@ REFERENCES: dict[str, str] = {
                    "Dynamics 27(5–6):289–303.",
     "hrovat1997": 'D. Hrovat (1997), "Survey of advanced suspension developments and related '
                   'optimal control applications", Automatica 33(10):1781–1817.',
+    "roberts1990": "J. B. Roberts, P. D. Spanos (1990), Random Vibration and Statistical "
+                   "Linearization, Wiley.",
     "nabeya1951": 'S. Nabeya (1951), "Absolute moments in 2-dimensional normal distribution", '
                   "Annals of the Institute of Statistical Mathematics 3(1):2–6.",
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "

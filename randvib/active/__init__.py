@@ -7,7 +7,9 @@
   ``actuator.<a>.vel`` [m/s];
 * :func:`skyhook`, :func:`groundhook` — ideal (fully active) damper-to-inertial laws;
 * :func:`lqr_design` — LQR on the car with a road shaping filter;
-* :func:`actuator_power` — force RMS, mean and mean absolute power of an actuator.
+* :func:`actuator_power` — force RMS, mean and mean absolute power of an actuator;
+* :func:`semi_active` — clipped (dissipative-only) actuators by statistical linearization
+  with Gaussian closure (its own equivalent gains, :func:`clipped_gains`).
 """
 
 from .actuators import Actuator
@@ -18,6 +20,7 @@ from .hooks import default_actuators, groundhook, skyhook
 from .lqr import LQRDesign, lqr_design, lqr_weights
 from .plant import Plant, SignalRows
 from .power import ActuatorPower, actuator_power, mean_absolute_product
+from .semiactive import SemiActiveResult, clipped_gains, semi_active
 
 __all__ = [
     "Actuator",
@@ -28,15 +31,18 @@ __all__ = [
     "LoopModes",
     "LoopOutputs",
     "Plant",
+    "SemiActiveResult",
     "SignalRows",
     "actuator_power",
     "analyze_closed_loop",
     "as_controller",
+    "clipped_gains",
     "closed_loop_divergences",
     "default_actuators",
     "groundhook",
     "lqr_design",
     "lqr_weights",
     "mean_absolute_product",
+    "semi_active",
     "skyhook",
 ]

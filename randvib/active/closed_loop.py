@@ -242,6 +242,18 @@ class ClosedLoop:
         units = tuple(self.outputs.units[i] for i in idx)
         return FRF(f, np.ascontiguousarray(H), labels, self.wheel_names, units)
 
+    def signal_frf(self, f, signals: Sequence[str]) -> np.ndarray:
+        """FRF (nf, s, N) from road heights to any plant signals in closed loop (e.g. the
+        measurements, ``actuator.<a>.upper_vel``, ``state.<dof>``)."""
+        f = as_frequency_grid(f)
+        w = 2.0 * np.pi * f
+        p = self.plant
+        G_mr, G_mu = p.frf(w, self.measured)
+        K = self.controller.frequency_response(w)
+        T = np.linalg.solve(np.eye(G_mu.shape[2])[None] - K @ G_mu, K @ G_mr)
+        G_sr, G_su = p.frf(w, p.signals.take(signals))
+        return G_sr + G_su @ T
+
     # ------------------------------------------------------------------ analysis
     def analyze(self, road, speed: float = 20.0, f=None, *, coherence=None,
                 outputs: Sequence[str] | None = None, check_grid: bool = True):
