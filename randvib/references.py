@@ -55,6 +55,10 @@ REFERENCES: dict[str, str] = {
     "gillespie1992": "T. D. Gillespie (1992), Fundamentals of Vehicle Dynamics, SAE.",
     "chrono": "Project Chrono, RandomSurfaceTerrain (vehicle module), projectchrono.org.",
     # ---- random vibration, signal processing, integration
+    "caughey1963": 'T. K. Caughey (1963), "Equivalent linearization techniques", Journal of '
+                   "the Acoustical Society of America 35(11):1706–1711.",
+    "roberts1990": "J. B. Roberts, P. D. Spanos (1990), Random Vibration and Statistical "
+                   "Linearization, Wiley.",
     "rice1944": 'S. O. Rice (1944), "Mathematical analysis of random noise", Bell System '
                 "Technical Journal 23:282–332.",
     "welch1967": 'P. D. Welch (1967), "The use of fast Fourier transform for the estimation of '
@@ -82,8 +86,6 @@ REFERENCES: dict[str, str] = {
                    "Dynamics 27(5–6):289–303.",
     "hrovat1997": 'D. Hrovat (1997), "Survey of advanced suspension developments and related '
                   'optimal control applications", Automatica 33(10):1781–1817.',
-    "roberts1990": "J. B. Roberts, P. D. Spanos (1990), Random Vibration and Statistical "
-                   "Linearization, Wiley.",
     "nabeya1951": 'S. Nabeya (1951), "Absolute moments in 2-dimensional normal distribution", '
                   "Annals of the Institute of Statistical Mathematics 3(1):2–6.",
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
