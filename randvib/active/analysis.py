@@ -5,7 +5,9 @@ the FRF of a :class:`~randvib.active.closed_loop.ClosedLoop`. Which variances ar
 theory is decided as for a passive vehicle: where the road has no band limit, the exact
 response a decade beyond the closed-loop dynamics gives the exponent ``e`` of ``G_y ~ f^e``;
 the variance diverges at high frequency when ``e >= -1`` and at low frequency when
-``e <= -1``. Closed-loop poles on the imaginary axis make the outputs they reach infinite.
+``e <= -1``. A closed-loop pole on the imaginary axis makes every output infinite (a
+conservative rule: whether the road excites the pole and an output observes it is not
+checked, unlike for a passive vehicle).
 """
 
 from __future__ import annotations
