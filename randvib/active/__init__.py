@@ -9,11 +9,13 @@
 * :func:`lqr_design` — LQR on the car with a road shaping filter;
 * :func:`actuator_power` — force RMS, mean and mean absolute power of an actuator;
 * :func:`semi_active` — clipped (dissipative-only) actuators by statistical linearization
-  with Gaussian closure (its own equivalent gains, :func:`clipped_gains`).
+  with Gaussian closure (its own equivalent gains, :func:`clipped_gains`);
+  ``rv.analyze(SemiActive(loop), road, speed, linearize="statistical")`` runs it.
 """
 
 from .actuators import Actuator
 from .analysis import analyze_closed_loop, closed_loop_divergences
+from .clipped import SemiActive, SemiActiveAnalysis
 from .closed_loop import ClosedLoop, LoopModes, LoopOutputs
 from .controllers import Controller, as_controller
 from .hooks import default_actuators, groundhook, skyhook
@@ -31,6 +33,8 @@ __all__ = [
     "LoopModes",
     "LoopOutputs",
     "Plant",
+    "SemiActive",
+    "SemiActiveAnalysis",
     "SemiActiveResult",
     "SignalRows",
     "actuator_power",

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..analysis import Analysis
+from ..nonlinear import LinearizationDidNotConverge
 from ..spectra import Spectrum
 from ..warnings import NumericalStabilityWarning, warn
 from .closed_loop import ClosedLoop
@@ -126,8 +127,8 @@ def _statistics(loop, eq, res):
 
 
 def semi_active(loop: ClosedLoop, road, speed: float = 20.0, f=None, *, coherence=None,
-                tol: float = 1e-8, relaxation: float = 0.5,
-                max_iter: int = 200) -> SemiActiveResult:
+                tol: float = 1e-8, relaxation: float = 0.5, max_iter: int = 200,
+                strict: bool = False) -> SemiActiveResult:
     """Statistical linearization of ``loop`` with every actuator clipped to dissipation.
 
     Parameters
@@ -145,6 +146,9 @@ def semi_active(loop: ClosedLoop, road, speed: float = 20.0, f=None, *, coherenc
     max_iter : int
         Iterations before giving up (a :class:`~randvib.warnings.NumericalStabilityWarning`
         and ``converged=False``).
+    strict : bool
+        Raise :class:`~randvib.nonlinear.LinearizationDidNotConverge` (with the history)
+        instead of warning when no fixed point is found.
 
     Returns
     -------
@@ -186,9 +190,12 @@ def semi_active(loop: ClosedLoop, road, speed: float = 20.0, f=None, *, coherenc
             converged = True
             break
     if not converged:
-        warn(f"semi_active: no fixed point after max_iter={max_iter} iterations (last "
-             f"change {np.abs(step).max():.3g} > tol={tol:g}); lower relaxation or raise "
-             "max_iter", NumericalStabilityWarning)
+        message = (f"semi_active: no fixed point after max_iter={max_iter} iterations (last "
+                   f"change {np.abs(step).max():.3g} > tol={tol:g}); lower relaxation or "
+                   "raise max_iter")
+        if strict:
+            raise LinearizationDidNotConverge(message, np.array(history))
+        warn(message, NumericalStabilityWarning)
     eq = _equivalent_loop(loop, a, c * su / sv)
     res = eq.analyze(road, speed, f, coherence=coherence, check_grid=False)
     su, sv, rho = _statistics(loop, eq, res)
