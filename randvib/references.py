@@ -6,8 +6,8 @@ links; a test checks that every bracketed key exists and every entry is cited). 
 notebooks (``notebooks/``) cite the same way; the works only they cite are the moving-load
 closed forms of Kenney (1954) [kenney1954] and Frýba (1999) [fryba1999], the quarter-car
 closed forms of Gobbi & Mastinu (2001) [gobbi2001], the dynamic-load magnitudes of
-Cebon (1999) [cebon1999] and the spectral-estimation textbook of Bendat & Piersol (2010)
-[bendat2010].
+Cebon (1999) [cebon1999], the spectral-estimation textbook of Bendat & Piersol (2010)
+[bendat2010] and the layered-system theory of Burmister (1945) [burmister1945].
 
 Examples
 --------
@@ -92,6 +92,8 @@ REFERENCES: dict[str, str] = {
                  "Lisse.",
     "bendat2010": "J. S. Bendat, A. G. Piersol (2010), Random Data: Analysis and Measurement "
                   "Procedures, 4th ed., Wiley.",
+    "burmister1945": 'D. M. Burmister (1945), "The general theory of stresses and displacements '
+                     'in layered systems", Journal of Applied Physics 16:89–94, 126–127, 296–302.',
 }
 
 
