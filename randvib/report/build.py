@@ -106,6 +106,7 @@ class Report:
     crosscheck: list[dict] | None = None
     pavement: dict | None = None
     warnings: list[str] = field(default_factory=list)
+    fatigue: dict | None = None
     figures: dict = field(default_factory=dict)
     measured: list[MeasuredProfile] = field(default_factory=list)
 
@@ -211,9 +212,15 @@ def build_report(spec: Spec, *, figures: bool = True,
             say("pavement response in the moving frame")
             pav = _pavement(spec, ref)
         measured = _measured(spec)
+        fatigue = None
+        if spec.fatigue:
+            from .fatigue import fatigue_table
+
+            say(f"fatigue of {len(spec.fatigue['parts'])} part(s)")
+            fatigue = fatigue_table(spec, cases)
         caught = sorted({f"{w.category.__name__}: {' '.join(str(w.message).split())}"
                          for w in rec})
-    report = Report(spec, cases, modes, cross, pav, caught, measured=measured)
+    report = Report(spec, cases, modes, cross, pav, caught, measured=measured, fatigue=fatigue)
     if figures:
         from .figures import report_figures
 

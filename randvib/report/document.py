@@ -203,6 +203,19 @@ def _crosscheck(report) -> Table | None:
     return t
 
 
+def _fatigue(report) -> Table | None:
+    if not report.fatigue:
+        return None
+    t = Table([Column("part"), Column("output"), Column("road"), Column("speed", "km/h"),
+               Column("stress RMS", "MPa"), Column("damage per km", "1/km"),
+               Column("life", "km"), Column("life", "h")], name="fatigue")
+    for r in report.fatigue["rows"]:
+        t.add([r["part"], r["output"], r["road"], fmt(r["speed_kmh"], 3),
+               fmt(r["stress_rms"] / 1e6, 3), fmt(r["damage_per_km"], 3),
+               fmt(r["life_km"], 3), fmt(r["life_h"], 3)])
+    return t
+
+
 def report_context(report, *, figures: dict | None = None) -> dict:
     """The template's variables for ``report`` (figures as ``{name: {title, caption,
     src}}``; ``src`` a data URI)."""
@@ -225,6 +238,8 @@ def report_context(report, *, figures: dict | None = None) -> dict:
         "indices": _indices(report),
         "crosscheck": _crosscheck(report),
         "pavement": report.pavement,
+        "fatigue": _fatigue(report),
+        "fatigue_method": report.fatigue["method"] if report.fatigue else None,
         "warnings": report.warnings,
         "spec_text": spec.text or json.dumps(spec.raw, indent=1, default=str),
         "results": report.results(),

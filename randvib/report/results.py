@@ -51,6 +51,7 @@ def results_dict(report) -> dict:
         "measured_roads": [m.to_dict() for m in report.measured],
         "crosscheck": report.crosscheck,
         "pavement": report.pavement,
+        "fatigue": report.fatigue,
         "warnings": report.warnings,
         "infinite": [{"road": c.road, "speed": c.speed, "output": label, "reason": d.reason}
                      for c in report.cases

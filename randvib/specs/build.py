@@ -55,6 +55,8 @@ class Spec:
                         doc="Validity thresholds (``[validity]``, defaults filled in).")
     exposure_h = property(lambda self: self.data.comfort.get("exposure_h", 8.0),
                           doc="Daily exposure [h] of the comfort evaluation.")
+    fatigue = property(lambda self: self.data.fatigue,
+                       doc="The ``[fatigue]`` method and parts (None without the table).")
 
 
 def build_spec(data: SpecData) -> Spec:

@@ -47,6 +47,7 @@ class SpecData:
     raw: dict = field(default_factory=dict)
     validity: dict = field(default_factory=dict)
     comfort: dict = field(default_factory=dict)
+    fatigue: dict | None = None
 
 
 def read_spec_data(text: str | dict, source: str = "<spec>", *,
@@ -79,8 +80,9 @@ def read_spec_data(text: str | dict, source: str = "<spec>", *,
     sw = _sweep_data(raw.get("sweep"), vehicle, road, err)
     validity = _validity_data(table_of(raw.get("validity", {}), "validity", err), err)
     comfort = _comfort_data(table_of(raw.get("comfort", {}), "comfort", err), err)
+    fatigue = _fatigue_data(raw.get("fatigue"), err)
     return SpecData(title, vehicle, road, analysis, td, pav, sw, source, text_str, raw,
-                    validity, comfort)
+                    validity, comfort, fatigue)
 
 
 def _vehicle_data(table: dict, err: Reporter) -> dict:
@@ -248,6 +250,49 @@ def _comfort_data(table: dict, err: Reporter) -> dict:
     if hours > 24.0:
         err("comfort.exposure_h", f"a daily exposure is at most 24 h, got {show(hours)}")
     return {"exposure_h": hours}
+
+
+_FATIGUE_METHODS = ("narrowband", "wirsching_light", "dirlik", "tovo_benasciutti",
+                    "zhao_baker")
+
+
+def _fatigue_data(table, err: Reporter) -> dict | None:
+    if table is None:
+        return None
+    table = table_of(table, "fatigue", err)
+    known_keys(table, SCHEMA["fatigue"], "fatigue.", err)
+    method = string(table.get("method", "dirlik"), "fatigue.method", err,
+                    choices=_FATIGUE_METHODS)
+    parts = table.get("parts")
+    if not isinstance(parts, list) or not parts:
+        err("fatigue.parts", "give at least one [[fatigue.parts]] table (name, output, scale, "
+                             "stress)")
+    keys = SCHEMA["fatigue.parts"]
+    out = []
+    for i, part in enumerate(parts):
+        where = f"fatigue.parts[{i}]."
+        part = table_of(part, where[:-1], err)
+        known_keys(part, keys, where, err)
+        entry = {}
+        for k in ("name", "output"):
+            if k not in part:
+                err(f"{where}{k}", "missing")
+            entry[k] = string(part[k], f"{where}{k}", err)
+        for k in ("scale", "stress"):
+            if k not in part:
+                err(f"{where}{k}", "missing")
+        for k, key in keys.items():
+            if key.type == "number > 0" and (k in part or key.default is not None):
+                entry[k] = number(part.get(k, key.default), f"{where}{k}", err, positive=True)
+        rng = part.get("range", False)
+        if not isinstance(rng, bool):
+            err(f"{where}range", f"must be true or false, got {show(rng)}")
+        entry["range"] = rng
+        if ("knee_cycles" in entry) != ("k2" in entry):
+            err(f"{where}k2", "knee_cycles and k2 go together")
+        out.append(entry)
+    unique([p["name"] for p in out], "fatigue.parts.name", err)
+    return {"method": method, "parts": out}
 
 
 def _coherence_data(value, err: Reporter) -> dict:

@@ -76,6 +76,8 @@ SCHEMA: dict[str, dict[str, Key]] = {
                         "or a layered pavement with its damage per pass)"),
         "validity": Key("table", "thresholds beyond which the linear model is not trusted"),
         "comfort": Key("table", "ISO 2631-1 exposure of the report's comfort section"),
+        "fatigue": Key("table", "spectral fatigue of suspension parts: a damage and life table "
+                       "in the report"),
         "sweep": Key("table", "the trade study of `randvib sweep`"),
     },
     "vehicle": {
@@ -206,6 +208,25 @@ SCHEMA: dict[str, dict[str, Key]] = {
                             "bump stop (no check without it)", "m"),
         "max_stroke_exceedance": Key("number in (0, 1)", "largest probability that |stroke| "
                                      "exceeds stroke_limit (Gaussian stroke)", "1", 1e-3)},
+    "fatigue": {
+        "method": Key("string", "narrowband | wirsching_light | dirlik | tovo_benasciutti | "
+                      "zhao_baker", "", "dirlik"),
+        "parts": Key("array of tables", "the parts: name, output, scale, and their S–N curve "
+                     "through one point")},
+    "fatigue.parts": {
+        "name": Key("string", "the part (a row of the table)"),
+        "output": Key("string", "the vehicle output its stress follows (e.g. stroke.FL)"),
+        "scale": Key("number > 0", "stress per unit of the output (e.g. Pa per m of stroke)",
+                     "Pa/unit"),
+        "stress": Key("number > 0", "reference stress of the S–N curve (an amplitude, or a "
+                      "range with range = true)", "Pa"),
+        "cycles": Key("number > 0", "cycles to failure at the reference stress", "", 2e6),
+        "k": Key("number > 0", "inverse slope of the S–N curve (N = C S^-k)", "", 3.0),
+        "range": Key("boolean", "the reference stress is a range (twice the amplitude)", "",
+                     False),
+        "knee_cycles": Key("number > 0", "life at the knee (k2 below it)"),
+        "k2": Key("number > 0", "inverse slope below the knee"),
+        "cutoff_cycles": Key("number > 0", "life at the endurance limit (no damage below)")},
     "comfort": {"exposure_h": Key("number in (0, 24]", "daily exposure for the eVDV and the "
                                   "ISO 2631-1 Annex B caution zone", "h", 8.0)},
     "sweep": {"parameters": Key("table of lists", "model parameter = [values] (a full grid)"),
