@@ -58,7 +58,8 @@ def test_narrowband_table_equals_the_closed_form(k, stress, is_range):
 
 
 def test_dirlik_is_below_narrowband_and_shown():
-    """The narrow-band result bounds the broad-band damage from above (Wirsching & Light (1980) [wirsching1980])."""
+    """The narrow-band result bounds the broad-band damage from above (Wirsching & Light
+    (1980) [wirsching1980])."""
     make = lambda m: build_report(parse_spec(SPEC.format(method=m, k=3.0, stress=71e6,  # noqa
                                                          is_range="true"), source="f.toml"),
                                   figures=False)
