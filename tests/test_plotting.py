@@ -36,6 +36,8 @@ def record():
 def _calls(analysis, record):
     """name -> (callable taking ax=, the data each drawn line must carry, or None)."""
     prof = rv.road.synthesize(ROAD, length=300.0, dx=0.1, rng=2)
+    scan = rv.road.localized_roughness(prof.heights[0], prof.dx, threshold=6.0)
+    section = rv.road.section_psd(prof.heights[0], prof.dx)[0]
     x = np.linspace(-3.0, 3.0, 31)
     mean, std = 1e-3 * np.exp(-x ** 2), 1e-4 * (1 + 0 * x)
     series = {"class B": [0.2, 0.28, 0.35, 0.42, 0.44], "class C": [0.4, 0.55, 0.7, 0.84, 0.9]}
@@ -62,12 +64,22 @@ def _calls(analysis, record):
         "weighted_psd_plot": (lambda ax: rp.weighted_psd_plot(record, ax=ax),
                               {"unweighted": (record.psd.f[1:], record.psd.psd[1:])}),
         "running_rms_plot": (lambda ax: rp.running_rms_plot(record, ax=ax), None),
+        "strain_plot": (lambda ax: rp.strain_plot(x, 1e-4 * mean, std, ax=ax, label="ε_x"),
+                        {"mean (static loads)": (x, 1e6 * 1e-4 * mean)}),
+        "iri_segments_plot": (lambda ax: rp.iri_segments_plot(
+            {"track": rv.road.iri(prof.heights[0], prof.dx, 100.0)}, ax=ax), None),
+        "localized_roughness_plot": (lambda ax: rp.localized_roughness_plot(
+            {"track": scan}, ax=ax), {"track": (scan.position, scan.iri)}),
+        "section_psd_plot": (lambda ax: rp.section_psd_plot({"0-300 m": section}, ax=ax),
+                             {f"0-300 m (class {section.iso.road_class})":
+                              (section.n[1:], section.psd[1:])}),
     }
 
 
 NAMES = ["road_psd_plot", "frf_plot", "response_psd_plot", "comfort_plot", "speed_plot",
          "wheel_bars_plot", "pavement_plot", "profile_plot", "weighted_psd_plot",
-         "running_rms_plot"]
+         "running_rms_plot", "strain_plot", "iri_segments_plot", "localized_roughness_plot",
+         "section_psd_plot"]
 
 
 def test_every_plot_function_is_tested():
@@ -80,7 +92,9 @@ def _artists(art):
     for key, value in art.items():
         if key in ("ax", "wheel", "legend") or value is None:
             continue
-        for v in value.values() if isinstance(value, dict) else [value]:
+        items = value.values() if isinstance(value, dict) else \
+            value if isinstance(value, list) else [value]
+        for v in items:
             out.extend(list(v) if hasattr(v, "patches") else [v])
     return out
 

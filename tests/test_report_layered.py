@@ -30,7 +30,8 @@ type = "layered"
 
 @pytest.fixture(scope="module")
 def report():
-    return build_report(parse_spec(SPEC.format(extra="points = 7"), source="layered.toml"), figures=True)
+    spec = parse_spec(SPEC.format(extra="points = 7"), source="layered.toml")
+    return build_report(spec, figures=True)
 
 
 def test_strains_under_the_wheels_are_the_api_s(report):
