@@ -8,12 +8,14 @@ from . import fatigue, pavement, periodic, ride, road, timedomain, vehicle, vehi
 from ._budget import WorkTooLargeError, memory_limit, set_memory_limit
 from ._version import __version__
 from .analysis import Analysis, analyze, default_frequency_grid
+from .evaluator import Evaluator
 from .ride import RideIndices, ride_indices
 from .spectra import Spectrum
 from .sweep import SweepResult, sweep
 
 __all__ = [
     "Analysis",
+    "Evaluator",
     "RideIndices",
     "Spectrum",
     "SweepResult",

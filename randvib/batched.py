@@ -304,7 +304,7 @@ class BatchedEvaluator:
         when its modes do not pair into well-conditioned real blocks."""
         plan = self.plan
         mats = plan.matrices(values)
-        M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev = mats
+        M, K, Kf, Dq = mats[0], mats[2], mats[3], mats[5]
         B = len(M)
         maps = real_modal_maps(*mats)
         if maps is None:

@@ -339,12 +339,22 @@ def evaluate(names: Sequence[str], stats: IndexStats) -> dict[str, np.ndarray]:
             fields[field] = parsed.index.formula(stats)
         value = fields[field]
         if parsed.largest:
-            value = np.max(np.stack(list(value.values())), axis=0)
+            value = _largest(np.stack(list(value.values())))
         elif parsed.key is not None:
             value = value[parsed.key]
         value = np.asarray(value)
         out[name] = value if np.iscomplexobj(value) else value.astype(float)
     return out
+
+
+def _largest(entries: np.ndarray) -> np.ndarray:
+    """The largest entry per design (axis 0); for complex input (a complex-step derivative)
+    the entry with the largest real part, the first of ties — so that the derivative of a
+    maximum over equal entries (symmetric corners) is that of one of them."""
+    if not np.iscomplexobj(entries):
+        return np.max(entries, axis=0)
+    k = np.argmax(entries.real, axis=0)
+    return np.take_along_axis(entries, k[None], axis=0)[0]
 
 
 def resolve_index_name(name: str, available: Sequence[str]) -> str:

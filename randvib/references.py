@@ -41,6 +41,8 @@ REFERENCES: dict[str, str] = {
                "measured data.",
     "iso2631": "ISO 2631-1:1997, Mechanical vibration and shock — Evaluation of human exposure "
                "to whole-body vibration — Part 1: General requirements.",
+    "iso5982": "ISO 5982:2001, Mechanical vibration and shock — Range of idealized values to "
+               "characterize seated-body biodynamic response under vertical vibration.",
     "astm_e1926": "ASTM E1926-08, Standard Practice for Computing International Roughness "
                   "Index of Roads from Longitudinal Profile Measurements.",
     "astm_e1489": "ASTM E1489-08, Standard Practice for Computing Ride Number of Roads from "
@@ -54,6 +56,9 @@ REFERENCES: dict[str, str] = {
                  "Journal of Sound and Vibration 115(1):131–144.",
     "gillespie1992": "T. D. Gillespie (1992), Fundamentals of Vehicle Dynamics, SAE.",
     "chrono": "Project Chrono, RandomSurfaceTerrain (vehicle module), projectchrono.org.",
+    # ---- human response to vibration
+    "fairley1989": 'T. E. Fairley, M. J. Griffin (1989), "The apparent mass of the seated human '
+                   'body: vertical vibration", Journal of Biomechanics 22(2):81–94.',
     # ---- random vibration, signal processing, integration
     "rice1944": 'S. O. Rice (1944), "Mathematical analysis of random noise", Bell System '
                 "Technical Journal 23:282–332.",

@@ -1,0 +1,264 @@
+"""Ride indices of single designs for optimisers: the road prepared once, exact gradients.
+
+``ev = rv.Evaluator("passenger_car", road, speed, ["weighted_accel_rms", "max.dlc"],
+parameters=["csf", "csr"])`` prepares everything that does not depend on the design — the
+frequency grid, the road excitation and its coherence (cached by value,
+:data:`randvib.road.excitation.EXCITATION_CACHE`), the affine map from the parameters to the
+model matrices (:func:`randvib.batched.affine_plan`), the work arrays — and then evaluates a
+design (a dict or a vector of the parameters) through the batched real-modal path
+(:class:`randvib.batched.BatchedEvaluator`), one at a time or many at once. Gradients are
+exact (:mod:`randvib.gradients`: direct differentiation of the response, eigenvalue
+sensitivities, complex step on the index formulas), and :meth:`Evaluator.minimize` hands
+both to :func:`scipy.optimize.minimize` with constraints on indices
+(:mod:`randvib.optimize`).
+"""
+
+from __future__ import annotations
+
+import inspect
+import time
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
+
+from .analysis import analyze
+from .batched import BatchedEvaluator, affine_plan
+from .gradients import IndexGradients, index_gradients
+from .indices import REGISTRY, parse_index_name
+from .ride import RideIndices
+from .sweep import index_value
+from .vehicle.frf import MIN_POINTS_PER_BAND
+from .vehicle.library import MODELS
+from .warnings import GridResolutionWarning, warn
+
+__all__ = ["Evaluator"]
+
+
+def _factory(vehicle) -> tuple[Callable, str]:
+    if isinstance(vehicle, str):
+        if vehicle not in MODELS:
+            raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
+        return MODELS[vehicle], vehicle
+    if not callable(vehicle):
+        raise TypeError(f"vehicle: a library model name or a factory, got {vehicle!r}")
+    return vehicle, getattr(vehicle, "__name__", "factory")
+
+
+def _reference(factory, parameters, base) -> dict[str, float]:
+    """The reference design: given values, else the factory's defaults."""
+    if isinstance(parameters, Mapping):
+        return {k: float(v) for k, v in parameters.items()}
+    names = [parameters] if isinstance(parameters, str) else list(parameters)
+    if not names:
+        raise ValueError("parameters: name at least one design parameter")
+    sig = inspect.signature(factory)
+    out = {}
+    for k in names:
+        if k in base:
+            out[k] = float(base[k])
+        elif k in sig.parameters and isinstance(sig.parameters[k].default, int | float):
+            out[k] = float(sig.parameters[k].default)
+        else:
+            raise ValueError(f"parameters: {k!r} has no numeric default in the factory; pass "
+                             "parameters as a dict {name: reference value}")
+    return out
+
+
+class Evaluator:
+    """Ride indices of one vehicle family on one road at one speed, design by design.
+
+    Parameters
+    ----------
+    vehicle : str or callable
+        A library model name or a factory ``f(**params) -> VehicleModel``.
+    road : RoadPSD
+    speed : float
+        [m/s].
+    indices : sequence of str
+        Index names (:func:`randvib.indices.parse_index_name`).
+    f : array_like, optional
+        Frequency grid [Hz]; default the grid :func:`randvib.analyze` chooses for the
+        reference design (which resolves its modes; designs far from it are checked, and a
+        :class:`~randvib.warnings.GridResolutionWarning` is raised once if one is
+        under-resolved).
+    coherence : Coherence, optional
+        Between the wheel tracks (default fully correlated).
+    parameters : sequence of str or dict
+        The design parameters (keyword arguments of the factory), in the order of design
+        vectors; a dict gives their reference values (default: ``base`` or the factory's
+        defaults). They must enter the model matrices affinely (stiffnesses, dampers,
+        masses, inertias, anti-roll bar rates do; motion ratios and geometry do not).
+    base : dict, optional
+        Fixed keyword arguments of the factory.
+
+    Attributes
+    ----------
+    parameters : list of str
+    reference : dict
+        The reference design.
+    evaluations, gradient_evaluations : int
+        Designs evaluated and gradients computed so far.
+    elapsed : float
+        Time spent in them [s].
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> ev = rv.Evaluator("quarter_car", road, 20.0, ["body_accel_rms", "dlc.W"],
+    ...                   parameters=["cs"])
+    >>> {k: round(v, 3) for k, v in ev({"cs": 15e3}).items()}
+    {'body_accel_rms': 2.946, 'dlc.W': 0.288}
+    >>> bool(ev.gradient([15e3])["dlc.W"][0] < 0)           # more damping, steadier tire load
+    True
+    """
+
+    def __init__(self, vehicle, road, speed: float, indices: Sequence[str], f=None, *,
+                 coherence=None, parameters, base: dict | None = None):
+        self.factory, self.vehicle_name = _factory(vehicle)
+        self.base = dict(base or {})
+        self.reference = _reference(self.factory, parameters, self.base)
+        self.parameters = list(self.reference)
+        self.indices = [indices] if isinstance(indices, str) else list(indices)
+        if not self.indices:
+            raise ValueError("indices: name at least one index")
+        self.road, self.speed, self.coherence = road, float(speed), coherence
+        model = self.factory(**{**self.base, **self.reference})
+        probe = analyze(model, road, speed, f, coherence=coherence, check_grid=f is None)
+        ri = RideIndices.from_analysis(probe, check=False)
+        for name in self.indices:
+            if parse_index_name(name).index.field != "speed":
+                index_value(ri, name)
+        self.f = probe.f
+        plan = affine_plan(self.factory, self.base, [self.reference], self.indices)
+        if plan is None:
+            raise ValueError(
+                f"parameters: {self.parameters} do not all enter the model matrices affinely "
+                "(or one moves a wheel): the evaluator needs stiffnesses, dampers, masses or "
+                "inertias (use rv.sweep's reference path for the others)")
+        self.plan = plan
+        self._batched = BatchedEvaluator(plan, road, speed, coherence, self.f, self.indices,
+                                         excitation_spectrum=probe.excitation)
+        self.evaluations = self.gradient_evaluations = 0
+        self.elapsed = 0.0
+        self._warned = False
+        self._last: tuple | None = None
+
+    def __repr__(self) -> str:
+        return (f"Evaluator({self.vehicle_name!r}, {self.parameters} -> {self.indices}, "
+                f"{self.f.size} frequencies, {self.evaluations} evaluations)")
+
+    # ------------------------------------------------------------------ designs
+    def vector(self, design) -> np.ndarray:
+        """The design as a parameter vector (P,): a dict (missing parameters at the
+        reference) or a sequence in :attr:`parameters` order."""
+        if isinstance(design, Mapping):
+            unknown = sorted(set(design) - set(self.parameters))
+            if unknown:
+                raise KeyError(f"design: {unknown} are not parameters of this evaluator "
+                               f"({self.parameters})")
+            return np.array([float(design.get(k, self.reference[k]))
+                             for k in self.parameters])
+        x = np.asarray(design, dtype=float).ravel()
+        if x.size != len(self.parameters):
+            raise ValueError(f"design: expected {len(self.parameters)} values "
+                             f"({self.parameters}), got {x.size}")
+        return x
+
+    def design(self, x) -> dict[str, float]:
+        """A parameter vector as a dict."""
+        return dict(zip(self.parameters, (float(v) for v in self.vector(x)), strict=True))
+
+    def _matrix(self, designs) -> np.ndarray:
+        if isinstance(designs, Mapping):
+            cols = [np.broadcast_to(np.asarray(designs.get(k, self.reference[k]), float),
+                                    np.shape(next(iter(designs.values()))))
+                    for k in self.parameters]
+            return np.column_stack([np.ravel(c) for c in cols])
+        X = np.atleast_2d(np.asarray(designs, dtype=float))
+        if X.shape[1] != len(self.parameters):
+            raise ValueError(f"designs: expected rows of {len(self.parameters)} values, got "
+                             f"shape {X.shape}")
+        return X
+
+    # ------------------------------------------------------------------ evaluation
+    def batch(self, designs) -> dict[str, np.ndarray]:
+        """Indices of many designs at once: rows of an array (B, P), or a dict of equal-length
+        arrays per parameter. Returns ``{index: (B,)}``."""
+        X = self._matrix(designs)
+        start = time.perf_counter()
+        table = self._batched(X)
+        self.elapsed += time.perf_counter() - start
+        if table is None:
+            raise ValueError("designs: some modes do not pair into well-conditioned real "
+                             "blocks (near-defective damping); evaluate them with rv.sweep")
+        self.evaluations += len(X)
+        self._check_resolution(table.resolution)
+        return table.values
+
+    def __call__(self, design) -> dict[str, float]:
+        """Indices of one design (a dict or a vector): ``{index: value}``."""
+        x = self.vector(design)
+        if self._last is not None and np.array_equal(self._last[0], x):
+            return dict(self._last[1])
+        values = {k: float(v[0]) for k, v in self.batch(x[None]).items()}
+        self._last = (x.copy(), values)
+        return dict(values)
+
+    def values(self, design) -> np.ndarray:
+        """The indices of one design as a vector, in :attr:`indices` order."""
+        out = self(design)
+        return np.array([out[k] for k in self.indices])
+
+    def _check_resolution(self, resolution) -> None:
+        bad = (resolution >= 0) & (resolution < MIN_POINTS_PER_BAND)
+        if bad.any() and not self._warned:
+            self._warned = True
+            warn(f"f: a design has a mode with {int(resolution[bad].min())} grid points across "
+                 f"its half-power band (fewer than {MIN_POINTS_PER_BAND}); its indices depend on "
+                 "the grid: pass a finer f to the Evaluator", GridResolutionWarning)
+
+    # ------------------------------------------------------------------ gradients
+    def gradients(self, design) -> IndexGradients:
+        """Values and exact gradients of every index at one design."""
+        x = self.vector(design)
+        start = time.perf_counter()
+        out = index_gradients(self._batched, x)
+        self.elapsed += time.perf_counter() - start
+        self.gradient_evaluations += 1
+        return out
+
+    def gradient(self, design) -> dict[str, np.ndarray]:
+        """``{index: dI/dp (P,)}`` at one design [index unit per parameter unit]."""
+        return self.gradients(design).gradient
+
+    def jacobian(self, design) -> np.ndarray:
+        """The gradients as a matrix (indices x parameters)."""
+        g = self.gradient(design)
+        return np.array([g[k] for k in self.indices])
+
+    def elasticities(self, design) -> dict[str, dict[str, float]]:
+        """Normalised sensitivities ``(p / I) dI/dp`` (the % change of each index per % of
+        each parameter): ``{index: {parameter: elasticity}}``."""
+        x = self.vector(design)
+        g = self.gradients(x)
+        return {k: {p: float(x[j] * g.gradient[k][j] / g.values[k]) if g.values[k] else
+                    float("nan") for j, p in enumerate(self.parameters)}
+                for k in self.indices}
+
+    # ------------------------------------------------------------------ optimisation
+    def minimize(self, objective: str, x0=None, *, constraints=None, bounds=None,
+                 method: str = "SLSQP", options: dict | None = None):
+        """Minimise an index subject to constraints on indices (scipy.optimize.minimize).
+
+        See :func:`randvib.optimize.minimize_index` for the parameters and the scaling.
+        """
+        from .optimize import minimize_index
+
+        return minimize_index(self, objective, x0, constraints=constraints, bounds=bounds,
+                              method=method, options=options)
+
+    @property
+    def units(self) -> dict[str, str]:
+        """Unit of each index."""
+        return {k: REGISTRY[parse_index_name(k).index.field].unit for k in self.indices}

@@ -1,0 +1,204 @@
+"""Constrained minimisation of a ride index with :func:`scipy.optimize.minimize`.
+
+:func:`minimize_index` (also :meth:`randvib.Evaluator.minimize`) minimises one index of an
+:class:`~randvib.Evaluator` subject to constraints on other indices
+(:mod:`randvib.constraints`) and bounds on the parameters, with the evaluator's exact
+gradients. The problem is scaled so that the optimiser sees numbers of order one: each
+parameter by its reference value, the objective by its value at the start, each constraint
+by its bound. Values and gradients of a design are computed together once and reused for the
+objective and every constraint.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import minimize
+
+from .constraints import Constraint, parse_constraints
+
+__all__ = ["OptimumResult", "minimize_index"]
+
+
+@dataclass(frozen=True)
+class OptimumResult:
+    """The result of :func:`minimize_index`.
+
+    Attributes
+    ----------
+    design : dict of float
+        The optimum ``{parameter: value}`` (SI units).
+    x : ndarray, (P,)
+        The same as a vector in the evaluator's parameter order.
+    values : dict of float
+        Every index of the evaluator at the optimum.
+    objective : str
+    constraints : list of Constraint
+    feasible : bool
+        Whether every constraint holds at the optimum (to ``1e-6`` of its bound).
+    success : bool
+        scipy's convergence flag (and ``feasible``).
+    message : str
+    evaluations : int
+        Designs evaluated for this minimisation (values and gradients computed together).
+    elapsed : float
+        Wall time of the minimisation [s].
+    scipy : object
+        The :class:`scipy.optimize.OptimizeResult` (on the scaled problem).
+    """
+
+    design: dict[str, float]
+    x: np.ndarray
+    values: dict[str, float]
+    objective: str
+    constraints: list[Constraint]
+    feasible: bool
+    success: bool
+    message: str
+    evaluations: int
+    elapsed: float
+    scipy: object = field(repr=False)
+
+
+class _Scaled:
+    """Values and gradients of the scaled problem, one evaluator call per design."""
+
+    def __init__(self, ev, objective, constraints, scale):
+        self.ev, self.objective, self.constraints, self.scale = ev, objective, constraints, scale
+        self.key = None
+        self.count = 0
+        self.f0 = 1.0
+
+    def at(self, u):
+        u = np.asarray(u, dtype=float)
+        if self.key is None or not np.array_equal(self.key, u):
+            g = self.ev.gradients(u * self.scale)
+            self.key, self.grad, self.count = u.copy(), g, self.count + 1
+        return self.grad
+
+    def fun(self, u):
+        return self.at(u).values[self.objective] / self.f0
+
+    def jac(self, u):
+        return self.at(u).gradient[self.objective] * self.scale / self.f0
+
+    def constraint_functions(self) -> list[dict]:
+        """scipy's inequality constraints ``g(u) >= 0``, each scaled by its bound."""
+        out = []
+        for c in self.constraints:
+            for bound, sign in ((c.upper, -1.0), (c.lower, 1.0)):
+                if bound is None:
+                    continue
+                norm = abs(bound) if bound else 1.0
+
+                def fun(u, c=c, bound=bound, sign=sign, norm=norm):
+                    return sign * (self.at(u).values[c.index] - bound) / norm
+
+                def jac(u, c=c, sign=sign, norm=norm):
+                    return sign * self.at(u).gradient[c.index] * self.scale / norm
+
+                out.append({"type": "ineq", "fun": fun, "jac": jac})
+        return out
+
+
+def minimize_index(ev, objective: str, x0=None, *, constraints=None, bounds=None,
+                   method: str = "SLSQP", options: dict | None = None) -> OptimumResult:
+    """Minimise ``objective`` over the evaluator's parameters subject to index constraints.
+
+    Parameters
+    ----------
+    ev : Evaluator
+        Its indices must include ``objective`` and every constrained index.
+    objective : str
+        The index to minimise.
+    x0 : dict or array_like, optional
+        Start design (default the evaluator's reference design).
+    constraints : str, dict, Constraint or a list of them, optional
+        See :func:`randvib.constraints.parse_constraints` (e.g. ``["max.dlc <= 0.3",
+        "static_sag.FL <= 0.12"]``), in the indices' SI units.
+    bounds : dict or sequence of (low, high), optional
+        Parameter bounds [parameter units]; a dict ``{parameter: (low, high)}`` or one pair
+        per parameter. Default: 0.2 to 5 times the reference value (parameters must stay
+        positive for the model to make sense).
+    method : str
+        A :func:`scipy.optimize.minimize` method that takes gradients and inequality
+        constraints (``"SLSQP"``, ``"trust-constr"``, or ``"COBYLA"`` without gradients).
+    options : dict, optional
+        Passed to scipy.
+
+    Returns
+    -------
+    OptimumResult
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> ev = rv.Evaluator("quarter_car", road, 20.0, ["body_accel_rms", "static_sag.W"],
+    ...                   parameters=["ks", "cs"])
+    >>> opt = ev.minimize("body_accel_rms", constraints="static_sag.W <= 0.08",
+    ...                   bounds=[(200e3, 3000e3), (5e3, 30e3)])
+    >>> opt.success, round(opt.values["static_sag.W"], 4)   # the sag limit is active
+    (True, 0.08)
+    >>> round(opt.design["ks"] / 1e3), round(opt.values["body_accel_rms"], 3)
+    (545, 1.585)
+    """
+    if objective not in ev.indices:
+        raise ValueError(f"objective: {objective!r} is not an index of the evaluator "
+                         f"({ev.indices})")
+    cons = parse_constraints(constraints)
+    for c in cons:
+        if c.index not in ev.indices:
+            raise ValueError(f"constraints: {c.index!r} is not an index of the evaluator "
+                             f"({ev.indices}); add it to its indices")
+    scale = np.array([abs(ev.reference[p]) or 1.0 for p in ev.parameters])
+    start = ev.vector(ev.reference if x0 is None else x0)
+    box = _bounds(ev, bounds, scale)
+    problem = _Scaled(ev, objective, cons, scale)
+    u0 = start / scale
+    problem.f0 = abs(problem.at(u0).values[objective]) or 1.0
+    t0 = time.perf_counter()
+    gradients = method.upper() not in ("COBYLA", "COBYQA", "NELDER-MEAD", "POWELL")
+    res = minimize(problem.fun, u0, jac=problem.jac if gradients else None, bounds=box,
+                   constraints=problem.constraint_functions(), method=method,
+                   options=options or {})
+    elapsed = time.perf_counter() - t0
+    x = res.x * scale
+    values = ev.gradients(x).values
+    feasible = all(_feasible(c, values[c.index]) for c in cons)
+    return OptimumResult(ev.design(x), x, dict(values), objective, cons, feasible,
+                         bool(res.success) and feasible, str(res.message), problem.count,
+                         elapsed, res)
+
+
+def _feasible(c: Constraint, value: float, rtol: float = 1e-6) -> bool:
+    """Whether ``value`` satisfies ``c`` to ``rtol`` of the size of its bounds."""
+    if np.isnan(value):
+        return False
+    if c.lower is not None and value < c.lower - rtol * (abs(c.lower) or 1.0):
+        return False
+    return c.upper is None or value <= c.upper + rtol * (abs(c.upper) or 1.0)
+
+
+def _bounds(ev, bounds, scale) -> list[tuple[float, float]]:
+    names = ev.parameters
+    if bounds is None:
+        pairs = [(0.2 * ev.reference[p], 5.0 * ev.reference[p]) for p in names]
+    elif isinstance(bounds, dict):
+        unknown = sorted(set(bounds) - set(names))
+        if unknown:
+            raise ValueError(f"bounds: {unknown} are not parameters of the evaluator ({names})")
+        pairs = [bounds.get(p, (0.2 * ev.reference[p], 5.0 * ev.reference[p])) for p in names]
+    else:
+        pairs = list(bounds)
+        if len(pairs) != len(names):
+            raise ValueError(f"bounds: expected {len(names)} (low, high) pairs ({names}), got "
+                             f"{len(pairs)}")
+    out = []
+    for p, (lo, hi), s in zip(names, pairs, scale, strict=True):
+        if lo is not None and hi is not None and lo > hi:
+            raise ValueError(f"bounds: {p!r}: low {lo!r} > high {hi!r}")
+        out.append((None if lo is None else lo / s, None if hi is None else hi / s))
+    return out
