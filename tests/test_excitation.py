@@ -142,3 +142,34 @@ def test_track_layout_groups_wheels_within_tol_of_the_first_wheel_of_a_track(whe
     assert track_layout(car.wheels).track_of.tolist() == [0, 1, 0, 1]
     with pytest.raises(ValueError, match="tol: must be >= 0, got -1"):
         track_layout(wheels, -1.0)
+
+
+# ---------------------------------------------------------------- the value-keyed cache
+
+def test_excitation_cache_reuses_equal_values_only():
+    from randvib.road.excitation import EXCITATION_CACHE
+
+    EXCITATION_CACHE.clear()
+    wheels = [("FL", 1.2, 0.76), ("FR", 1.2, -0.76), ("RL", -1.8, 0.755), ("RR", -1.8, -0.755)]
+    f = np.geomspace(0.5, 30.0, 64)
+    args = (ISO8608("C"), f, 22.0, wheels)
+    a = excitation(*args, coherence=Isotropic())
+    b = excitation(ISO8608("C"), f.copy(), 22.0, list(wheels), coherence=Isotropic())
+    assert b is a and EXCITATION_CACHE.hits == 1
+    c = excitation(*args[:2], 23.0, wheels, coherence=Isotropic())      # another speed
+    assert c is not a
+    fresh = excitation(*args, coherence=Isotropic(), cache=False)
+    np.testing.assert_array_equal(fresh.data, a.data)
+    with pytest.raises(ValueError):
+        a.factor[0, 0, 0] = 1.0                                          # read-only
+
+
+@pytest.mark.parametrize(("same_track", "tracks"), [(None, 2), (0.001, 4), (0.02, 2)])
+def test_same_track_tolerance_groups_wheels(same_track, tracks):
+    """Uncorrelated: front and rear tracks 5 mm apart are one track by default (5 cm)."""
+    from randvib.road.excitation import WheelPosition, track_layout
+
+    pos = [WheelPosition("FL", 1.2, 0.760), WheelPosition("FR", 1.2, -0.760),
+           WheelPosition("RL", -1.8, 0.755), WheelPosition("RR", -1.8, -0.755)]
+    model = rv.road.Uncorrelated(same_track=same_track)
+    assert len(track_layout(pos, model.same_track).track_y) == tracks

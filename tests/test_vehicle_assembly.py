@@ -268,3 +268,105 @@ def test_models_are_immutable_and_replace_rebuilds():
         car.M, car.C, car.K, car.Kf, car.Cf, wheels=car.wheels)
     with pytest.raises(TypeError, match="not built by a factory"):
         custom.replace(csf=1.0)
+
+
+# ---------------------------------------------------------------- motion ratios, anti-roll bars
+
+@pytest.mark.parametrize("mr", [0.6, 0.75, 1.0, 1.3])
+def test_motion_ratio_wheel_rate_is_spring_rate_times_mr_squared(mr):
+    """Wheel rate = spring rate x MR² (and damper rate x MR²), Gillespie (1992) [gillespie1992]
+    ch. 6; the static sag of the stroke is then ms g / (k MR²) + ..."""
+    ks, cs, kt, ms, mu = 30e3, 2e3, 200e3, 400.0, 40.0
+    asm = Assembly()
+    asm.add_body("body", mass=ms)
+    asm.add_body("wheel.W", mass=mu)
+    asm.add_spring_damper("stroke.W", "body", "wheel.W", k=ks, c=cs, motion_ratio=mr)
+    asm.add_tire("W", "wheel.W", k=kt)
+    car = asm.build()
+    kw, cw = ks * mr**2, cs * mr**2
+    np.testing.assert_allclose(car.K, [[kw, -kw], [-kw, kw + kt]], rtol=1e-14)
+    np.testing.assert_allclose(car.C, [[cw, -cw], [-cw, cw]], rtol=1e-14)
+    sag = rv.ride_indices(car, rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 20.0)
+    assert sag.static_sag["W"] == pytest.approx(ms * G_ACCEL / kw, rel=1e-12)
+
+
+def test_full_car_motion_ratio_equals_scaled_rates():
+    a = rv.vehicles.passenger_car(mrf=0.7, mrr=0.9)
+    b = rv.vehicles.passenger_car(ksf=19960.0 * 0.49, csf=1290.0 * 0.49, ksr=17500.0 * 0.81,
+                                  csr=1620.0 * 0.81)
+    for m in ("M", "C", "K", "Kf", "Cf"):
+        np.testing.assert_allclose(getattr(a, m), getattr(b, m), rtol=1e-13, atol=1e-9)
+
+
+def _roll_frequency_hand(ks, kt, karf, karr, tf, tr, Ix):
+    """Roll natural frequency with massless wheels: per axle the suspension roll rate
+    ks t²/2 + k_arb in series with the tire roll rate kt t²/2 (Gillespie 1992, ch. 7)."""
+    total = 0.0
+    for k_arb, t in ((karf, tf), (karr, tr)):
+        k_s, k_t = ks * t**2 / 2 + k_arb, kt * t**2 / 2
+        total += k_s * k_t / (k_s + k_t)
+    return np.sqrt(total / Ix) / (2 * np.pi)
+
+
+@pytest.mark.parametrize(("karf", "karr"), [(0.0, 0.0), (15e3, 0.0), (20e3, 8e3)])
+def test_anti_roll_bar_roll_frequency_against_hand_formula(karf, karr):
+    from randvib.vehicle.body_modes import body_modes
+
+    ks, kt, tf, tr, Ix = 20e3, 180e3, 1.52, 1.50, 460.0
+    car = rv.vehicles.passenger_car(ksf=ks, ksr=ks, ktf=kt, ktr=kt, track_f=tf, track_r=tr,
+                                    Ix=Ix, muf=1e-3, mur=1e-3, karf=karf, karr=karr)
+    modes = body_modes(car.M, car.K, car.dofs)
+    hand = _roll_frequency_hand(ks, kt, karf, karr, tf, tr, Ix)
+    # the residual is the wheels' 1 g of mass against the body's 460 kg m²
+    assert modes.frequency["roll"][0] == pytest.approx(hand, rel=1e-5)
+
+
+def test_anti_roll_bar_leaves_bounce_and_pitch_unchanged():
+    from randvib.vehicle.body_modes import body_modes
+
+    plain = rv.vehicles.passenger_car()
+    barred = rv.vehicles.passenger_car(karf=20e3, karr=5e3)
+    m0 = body_modes(plain.M, plain.K, plain.dofs)
+    m1 = body_modes(barred.M, barred.K, barred.dofs)
+    for mode in ("bounce", "pitch"):
+        assert m1.frequency[mode][0] == pytest.approx(m0.frequency[mode][0], rel=1e-12)
+    assert m1.frequency["roll"][0] > 1.1 * m0.frequency["roll"][0]
+
+
+def test_anti_roll_bar_twist_output():
+    """The output is the twist (s_L - s_R) / (y_L - y_R): a pure body roll phi twists it by phi."""
+    car = rv.vehicles.passenger_car(karf=10e3)
+    o = car.outputs
+    j = o.index(["arb.F"])[0]
+    roll = np.zeros(car.n_dof)
+    roll[car.dofs.index("body.roll")] = 0.01
+    assert o.Dq[j] @ roll == pytest.approx(0.01, rel=1e-12)
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    (dict(motion_ratio=0.0), "stroke.motion_ratio: must be > 0"),
+    (dict(motion_ratio=-1.0), "stroke.motion_ratio: must be > 0"),
+])
+def test_bad_motion_ratio(kwargs, match):
+    asm = Assembly()
+    asm.add_body("body", mass=1.0)
+    with pytest.raises(ValueError, match=match):
+        asm.add_spring_damper("stroke", "body", None, k=1.0, **kwargs)
+
+
+def test_bad_anti_roll_bar_ends():
+    asm = Assembly()
+    asm.add_body("body", mass=1.0, roll_inertia=1.0)
+    with pytest.raises(ValueError, match="arb: left and right must be \\(top, bottom\\) pairs"):
+        asm.add_anti_roll_bar("arb", "body", "body", k=1.0)
+
+
+def test_library_assembly_can_be_extended_before_building():
+    """A library model's .assembly() returns an Assembly a user adds to (an engine mount)."""
+    asm = rv.vehicles.passenger_car.assembly()
+    asm.add_body("engine", mass=150.0)
+    asm.add_spring_damper("mount", "engine", ("body", 0.9, 0.0), k=300e3, c=800.0)
+    car = asm.build()
+    assert car.dofs[-1] == "engine.z"
+    total = sum(car.static_loads.values()) / G_ACCEL
+    assert total == pytest.approx(1611.0 + 150.0, abs=1.0)    # Ikenaga et al. + the engine
