@@ -10,10 +10,9 @@ than about 1.5 s (when tqdm is installed).
 
 from __future__ import annotations
 
-import itertools
 import multiprocessing
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 from threadpoolctl import threadpool_limits
@@ -36,8 +35,6 @@ __all__ = ["SweepResult", "check_index_names", "index_names", "index_value", "sw
            "write_sweep_files"]
 
 
-#: Memory per design of a sweep's table (rows of parameters and indices) [bytes].
-DESIGN_BYTES = 1500.0
 
 def index_names(vehicle) -> list[str]:
     """Every index name :func:`index_value` accepts for ``vehicle`` (without computing)."""
@@ -84,29 +81,29 @@ def _evaluate(task) -> tuple[list[dict], dict]:
         return _evaluate_job(*job)
 
 
-def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, method, s_in,
-                  plan) -> tuple[list[dict], dict]:
+def _evaluate_job(factory, base, names, values, road, speed, coherence, f, indices, method,
+                  s_in, plan) -> tuple[dict[str, np.ndarray], dict]:
+    """Indices (columns) of the designs whose parameter values are the rows of ``values``."""
     if plan is not None:
-        table = batched_indices(plan, designs, road, speed, coherence, f, indices,
+        table = batched_indices(plan, values, road, speed, coherence, f, indices,
                                 excitation_spectrum=s_in)
         if table is not None:
-            columns = [table.values[name].tolist() for name in indices]
-            rows = [{**params, **dict(zip(indices, vals, strict=True))}
-                    for params, *vals in zip(designs, *columns, strict=True)]
-            report = _under_resolved(designs, table.resolution, table.worst_mode)
+            report = _under_resolved(names, values, table.resolution, table.worst_mode)
             report["infinite"] = int(table.infinite.sum())
-            return rows, report
+            return {name: table.values[name] for name in indices}, report
         if method == "batched":
             raise ValueError("method: the batched path does not apply to this sweep "
                              "(its modes do not form well-conditioned real blocks)")
     make = MODELS[factory] if isinstance(factory, str) else factory
-    rows, fn, zeta, infinite = [], [], [], 0
-    for params in designs:
-        vehicle = make(**{**base, **params})
+    columns = {name: np.empty(len(values)) for name in indices}
+    fn, zeta, infinite = [], [], 0
+    for d, row in enumerate(values):
+        vehicle = make(**{**base, **dict(zip(names, row.tolist(), strict=True))})
         res = analyze(vehicle, road, speed, f, coherence=coherence, check_grid=False)
         ri = RideIndices.from_analysis(res)
-        rows.append({**params, **{name: index_value(ri, name) for name in indices}})
-        infinite += any(np.isinf(rows[-1][name]) for name in indices)
+        for name in indices:
+            columns[name][d] = index_value(ri, name)
+        infinite += any(np.isinf(columns[name][d]) for name in indices)
         modes = vehicle.modes()
         fn.append(modes.frequency_hz)
         zeta.append(modes.damping_ratio)
@@ -116,12 +113,12 @@ def _evaluate_job(factory, base, designs, road, speed, coherence, f, indices, me
         pairs = [worst_resolution(a[None], b[None], f) for a, b in zip(fn, zeta, strict=True)]
         fewest = np.concatenate([p[0] for p in pairs])
         worst = np.concatenate([p[1] for p in pairs])
-    report = _under_resolved(designs, fewest, worst)
+    report = _under_resolved(names, values, fewest, worst)
     report["infinite"] = infinite
-    return rows, report
+    return columns, report
 
 
-def _under_resolved(designs, fewest, worst) -> dict:
+def _under_resolved(names, values, fewest, worst) -> dict:
     """How many designs have a mode with fewer than 5 points across its half-power band,
     and the worst of them (its count, mode and design)."""
     bad = np.flatnonzero((fewest >= 0) & (fewest < MIN_POINTS_PER_BAND))
@@ -129,7 +126,8 @@ def _under_resolved(designs, fewest, worst) -> dict:
         return {"designs": 0}
     k = bad[np.lexsort((worst[bad, 1], fewest[bad]))[0]]   # fewest points, then least damped
     return {"designs": int(bad.size), "points": int(fewest[k]), "fn": float(worst[k, 0]),
-            "zeta": float(worst[k, 1]), "design": dict(designs[k])}
+            "zeta": float(worst[k, 1]),
+            "design": dict(zip(names, values[k].tolist(), strict=True))}
 
 
 def _warn_under_resolved(reports, n_designs: int) -> None:
@@ -153,13 +151,15 @@ def _warn_under_resolved(reports, n_designs: int) -> None:
         GridResolutionWarning)
 
 
-def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road: RoadPSD,
-          speed: float | Sequence[float] = 20.0, *,
+def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]] | None = None,
+          road: RoadPSD | None = None, speed: float | Sequence[float] = 20.0, *,
+          designs: Mapping[str, Sequence[float]] | None = None,
           indices: Sequence[str] = ("weighted_accel_rms",),
           base: dict | None = None, coherence: Coherence | None = None, f=None,
           executor=None, workers: int | None = None, chunk_size: int | None = None,
           progress: bool | None = None, method: str = "auto") -> SweepResult:
-    """Ride indices of every combination of ``parameters`` (a full factorial grid).
+    """Ride indices of every combination of ``parameters`` (a full factorial grid), or of
+    the paired designs of ``designs`` (a design list).
 
     Parameters
     ----------
@@ -167,12 +167,18 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
         A library model name (``"full_car"``) or a factory ``f(**params) -> VehicleModel``
         (module level, so that it pickles, when an executor is used).
     parameters : dict
-        ``{name: [values]}`` of the factory's keyword arguments (SI units).
+        ``{name: [values]}`` of the factory's keyword arguments (SI units): the axes of a
+        full grid. Not with ``designs``.
     road : RoadPSD
     speed : float or sequence of float
         [m/s]. A sequence adds ``"speed"`` as the last axis of the grid (all speeds share
         one frequency grid: ``f``, or the first design's default grid at the highest speed,
         which covers the road's band at every lower one).
+    designs : dict, optional
+        ``{name: values}`` of equal length: design ``i`` takes the ``i``-th value of every
+        parameter (a Latin hypercube or Sobol' sample of :mod:`scipy.stats.qmc` scaled to
+        the bounds, a list of candidates). Evaluated on the same paths as a grid; the result
+        is a design list (no :attr:`~SweepResult.grid`).
     indices : sequence of str
         See :func:`index_value`.
     base : dict, optional
@@ -206,94 +212,127 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]], road:
     ...                     progress=False)
     >>> by_speed.parameters, by_speed.shape
     (['cs', 'speed'], (2, 3))
+    >>> listed = rv.sweep("quarter_car", road=rv.road.ISO8608("C", n_min=0.011, n_max=2.83),
+    ...                   speed=20.0, designs={"cs": [5e3, 15e3], "ks": [8e5, 1.2e6]},
+    ...                   indices=["dlc.W"], progress=False)
+    >>> listed.grid is None, len(listed)
+    (True, 2)
     """
     if isinstance(vehicle, str) and vehicle not in MODELS:
         raise ValueError(f"vehicle: unknown model {vehicle!r}; choose from {list(MODELS)}")
+    if road is None:
+        raise TypeError("road: a road PSD model is required")
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
                                 or workers < 1):
         raise ValueError(f"workers: must be an integer >= 1, got {workers!r}")
     if executor is not None and workers is None:
         workers = os.cpu_count() or 1
+    table = _design_table(parameters, designs)
     kw = dict(indices=indices, base=base, coherence=coherence, f=f, executor=executor,
               workers=workers, chunk_size=chunk_size, progress=progress, method=method)
     if np.ndim(speed) > 0:
-        result, reports = _sweep_speeds(vehicle, parameters, road, speed, **kw)
+        result, reports = _sweep_speeds(vehicle, table, road, speed, **kw)
     else:
-        result, reports = _sweep_grid(vehicle, parameters, road, speed, **kw)
-    _warn_under_resolved(reports, len(result.rows))
+        result, reports = _sweep_grid(vehicle, table, road, speed, **kw)
+    _warn_under_resolved(reports, len(result))
     return result
 
 
-def _sweep_grid(vehicle, parameters, road, speed, *, indices, base, coherence, f, executor,
+def _design_table(parameters, designs) -> tuple[list[str], np.ndarray, dict | None]:
+    """``(names, values (designs, P), grid or None)`` of a grid or a design list."""
+    if (parameters is None) == (designs is None):
+        raise ValueError("parameters: give either parameters (a grid) or designs (a design "
+                         "list), not both" if parameters is not None else
+                         "parameters: give at least one parameter with a list of values")
+    source = parameters if designs is None else designs
+    if not source:
+        raise ValueError("parameters: give at least one parameter with a list of values")
+    names = list(source)
+    cols = {k: np.asarray(source[k], dtype=float).ravel() for k in names}
+    for k, vals in cols.items():
+        if not vals.size:
+            raise ValueError(f"{'designs' if designs is not None else 'parameters'}: {k!r} "
+                             "has no values")
+    if designs is not None:
+        sizes = {k: v.size for k, v in cols.items()}
+        if len(set(sizes.values())) > 1:
+            raise ValueError(f"designs: every parameter needs one value per design, got "
+                             f"lengths {sizes}")
+        check_memory(next(iter(sizes.values())) * _design_bytes(len(names)), "designs",
+                     f"a list of {next(iter(sizes.values()))} designs")
+        return names, np.column_stack([cols[k] for k in names]), None
+    count = int(np.prod([cols[k].size for k in names], dtype=float))
+    shape = " x ".join(str(cols[k].size) for k in names)
+    check_memory(count * _design_bytes(len(names)), "parameters",
+                 f"a grid of {count:.4g} designs ({shape})")
+    mesh = np.meshgrid(*(cols[k] for k in names), indexing="ij")
+    return names, np.column_stack([m.ravel() for m in mesh]), {k: cols[k].tolist()
+                                                               for k in names}
+
+
+def _design_bytes(n_parameters: int) -> float:
+    """Peak memory per design while a study runs [bytes]: the parameter table, the index
+    columns and their copies when chunks are joined (a generous bound: 16 indices)."""
+    return 8.0 * (n_parameters + 2 * 16)
+
+
+def _sweep_grid(vehicle, table, road, speed, *, indices, base, coherence, f, executor,
                 workers, chunk_size, progress, method) -> tuple[SweepResult, list[dict]]:
     """:func:`sweep` at one speed: the table and the grid-resolution reports of its tasks."""
-    if not parameters:
-        raise ValueError("parameters: give at least one parameter with a list of values")
-    names = list(parameters)
-    values = {k: [float(v) for v in parameters[k]] for k in names}
-    for k, vals in values.items():
-        if not vals:
-            raise ValueError(f"parameters: {k!r} has no values")
-    count = int(np.prod([len(values[k]) for k in names], dtype=float))
-    shape = " x ".join(str(len(values[k])) for k in names)
-    check_memory(count * DESIGN_BYTES, "parameters", f"a grid of {count:.4g} designs ({shape})")
-    designs = [dict(zip(names, combo, strict=True))
-               for combo in itertools.product(*(values[k] for k in names))]
+    names, values, grid = table
     base = dict(base or {})
     make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
     # validate once, serially, so that bad input fails fast with a clear message
     if method not in ("auto", "batched", "reference"):
         raise ValueError(f"method: must be 'auto', 'batched' or 'reference', got {method!r}")
-    probe_res = analyze(make(**{**base, **designs[0]}), road, speed, f, coherence=coherence,
+    first = dict(zip(names, values[0].tolist(), strict=True))
+    probe_res = analyze(make(**{**base, **first}), road, speed, f, coherence=coherence,
                         check_grid=False)
     probe = RideIndices.from_analysis(probe_res)
     for name in indices:
         index_value(probe, name)
     f = probe_res.f  # one grid for every design (the first design's default if not given)
     workers = workers or 1
-    chunk = chunk_size or (max(1, int(np.ceil(len(designs) / (4 * workers)))) if executor
-                           else 480)
-    chunks = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
+    n = len(values)
+    chunk = chunk_size or (max(1, int(np.ceil(n / (4 * workers)))) if executor else 480)
     s_in = probe_res.excitation
     plan = None
     if method != "reference":
-        plan = affine_plan(make, base, designs, indices)
+        samples = [dict(zip(names, values[i].tolist(), strict=True)) for i in (0, n // 2, -1)]
+        plan = affine_plan(make, base, samples, indices)
         if plan is None and method == "batched":
             raise ValueError("method: the batched path does not apply to this sweep (a "
                              "parameter enters the matrices non-affinely or moves a wheel, "
                              "or an index is not available on it)")
     # BLAS threads per worker process: the cores shared out among the workers
     blas_threads = None if executor is None else max(1, (os.cpu_count() or 1) // workers)
-    tasks = [(vehicle, base, c, road, speed, coherence, f, list(indices), method, s_in, plan,
-              blas_threads) for c in chunks]
-    bar = _bar(len(designs), progress)
-    rows: list[dict] = []
+    tasks = [(vehicle, base, names, values[i:i + chunk], road, speed, coherence, f,
+              list(indices), method, s_in, plan, blas_threads) for i in range(0, n, chunk)]
+    bar = _bar(n, progress)
+    parts: list[dict] = []
     resolution = []
     try:
-        if executor is None:
-            for t in tasks:
-                part, report = _evaluate(t)
-                rows += part
-                resolution.append(report)
-                bar.update(len(t[2]))
-        else:
-            futures = [executor.submit(_evaluate, t) for t in tasks]
-            for fut, t in zip(futures, tasks, strict=True):
-                part, report = fut.result()
-                rows += part
-                resolution.append(report)
-                bar.update(len(t[2]))
+        results = map(_evaluate, tasks) if executor is None else \
+            (fut.result() for fut in [executor.submit(_evaluate, t) for t in tasks])
+        for t, (part, report) in zip(tasks, results, strict=True):
+            parts.append(part)
+            resolution.append(report)
+            bar.update(len(t[3]))
     finally:
         bar.close()
+    columns = {name: np.concatenate([p[name] for p in parts]) for name in indices}
+    if grid is None:
+        columns.update({k: values[:, j] for j, k in enumerate(names)})
     meta = {"vehicle": vehicle if isinstance(vehicle, str) else getattr(vehicle, "__name__", "?"),
             "road": repr(road), "speed": speed, "coherence": repr(coherence), "base": base}
-    return SweepResult(names, list(indices), rows, values, meta, f), resolution
+    return SweepResult(names, list(indices), columns, grid, meta, f), resolution
 
 
-def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence,
+def _sweep_speeds(vehicle, table, road, speeds, *, f, base, coherence,
                   **kw) -> tuple[SweepResult, list[dict]]:
-    """:func:`sweep` with ``"speed"`` as the last grid axis (one grid sweep per speed)."""
-    if "speed" in parameters:
+    """:func:`sweep` with ``"speed"`` as the last axis (one sweep per speed)."""
+    names, values, grid = table
+    if "speed" in names:
         raise ValueError("parameters: 'speed' is the speed axis; pass the speeds as speed=")
     speeds = [float(v) for v in speeds]
     if not speeds:
@@ -302,20 +341,22 @@ def _sweep_speeds(vehicle, parameters, road, speeds, *, f, base, coherence,
         check_speed(v)
     if f is None:  # one grid for all: the default at the highest speed covers every band
         make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
-        first = {k: float(vals[0]) for k, vals in parameters.items() if len(vals)}
+        first = dict(zip(names, values[0].tolist(), strict=True))
         f = analyze(make(**{**(base or {}), **first}), road, max(speeds), None,
                     coherence=coherence, check_grid=False).f
-    runs = [_sweep_grid(vehicle, parameters, road, v, f=f, base=base, coherence=coherence,
-                        **kw) for v in speeds]
+    runs = [_sweep_grid(vehicle, table, road, v, f=f, base=base, coherence=coherence, **kw)
+            for v in speeds]
     parts = [part for part, _ in runs]
-    names, indices = parts[0].parameters, parts[0].indices
-    rows = [{**{p: part.rows[d][p] for p in names}, "speed": v,
-             **{i: part.rows[d][i] for i in indices}}
-            for d in range(len(parts[0].rows)) for v, part in zip(speeds, parts, strict=True)]
+    indices = parts[0].indices
+    # design-major, speed fastest: the speed is the last axis
+    columns = {i: np.stack([p.column(i) for p in parts], axis=1).ravel() for i in indices}
+    if grid is None:
+        columns.update({k: np.repeat(values[:, j], len(speeds)) for j, k in enumerate(names)})
+        columns["speed"] = np.tile(speeds, len(values))
     meta = {**parts[0].meta, "speed": speeds}
     reports = [r for _, part_reports in runs for r in part_reports]
-    return SweepResult([*names, "speed"], indices, rows, {**parts[0].grid, "speed": speeds},
-                       meta, f), reports
+    return SweepResult([*names, "speed"], indices, columns,
+                       None if grid is None else {**grid, "speed": speeds}, meta, f), reports
 
 
 class _NoBar:

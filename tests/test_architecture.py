@@ -69,7 +69,7 @@ def layer_of(module: str) -> str:
              "sweep": "Studies", "batched": "Studies", "sweep_result": "Studies",
              "_memo": "Base", "gradients": "Studies", "evaluator": "Studies",
              "optimize": "Studies", "pareto": "Studies", "duty_cycle": "Studies",
-             "constraints": "Studies",
+             "constraints": "Studies", "sweep_plots": "Studies",
              "cli": "Face", "specs": "Face",
              "report": "Face", "plotting": "Face", "__init__": "Face", "_version": "Base",
              "references": "Base"}

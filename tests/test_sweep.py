@@ -64,7 +64,8 @@ def _blas_threads_during_evaluation(task):
 def test_process_pool_workers_limit_their_blas_threads():
     """Workers x BLAS threads must not exceed the cores (2 x 2 on 2 cores ran 3.5x slower)."""
     f = np.geomspace(0.02, 100.0, 400)
-    task = ("quarter_car", {}, [{"cs": 9e3}], ROAD, 20.0, None, f, ["body_accel_rms"],
+    task = ("quarter_car", {}, ["cs"], np.array([[9e3]]), ROAD, 20.0, None, f,
+            ["body_accel_rms"],
             "reference", None, None, 1)
     with ProcessPoolExecutor(1) as pool:
         # (numpy and scipy may each load their own BLAS: every one is limited)
