@@ -315,7 +315,7 @@ def _matches(values: np.ndarray, wanted, name: str) -> np.ndarray:
     for t in targets:
         hit = np.isclose(values, t, rtol=1e-9, atol=0.0)
         if not hit.any():
-            raise ValueError(f"sel: {name}={t!r} is not a value of the study (have "
+            raise ValueError(f"sel: {name}={float(t)!r} is not a value of the study (have "
                              f"{np.unique(values)[:8].tolist()}...)")
         out |= hit
     return out

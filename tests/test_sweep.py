@@ -231,3 +231,48 @@ def test_bad_sweeps():
     ri = rv.ride_indices(rv.vehicles.quarter_car(), ROAD, 20.0)
     with pytest.raises(KeyError, match="no entry 'FL'"):
         index_value(ri, "dlc.FL")
+
+
+# ---------------------------------------------------------------- design lists
+
+def test_design_list_equals_the_grid_on_the_same_points():
+    """Paired designs (a scipy.stats.qmc sample, plus grid points) on the fast path."""
+    from scipy.stats import qmc
+
+    grid = {"csf": [3e3, 6e3, 12e3], "csr": [10e3, 20e3]}
+    indices = ["weighted_accel_rms", "max.dlc", "static_sag.FL"]
+    full = sweep("full_car", grid, ROAD, 20.0, indices=indices, progress=False)
+    points = {"csf": full.column("csf")[::-1].copy(), "csr": full.column("csr")[::-1].copy()}
+    listed = sweep("full_car", designs=points, road=ROAD, speed=20.0, indices=indices,
+                   f=full.f, progress=False)
+    assert listed.grid is None and len(listed) == 6
+    for k in indices:
+        np.testing.assert_allclose(listed.column(k), full.column(k)[::-1], rtol=1e-12)
+    sample = qmc.scale(qmc.LatinHypercube(d=2, seed=3).random(8), [2e3, 8e3], [15e3, 30e3])
+    lhs = sweep("full_car", designs={"csf": sample[:, 0], "csr": sample[:, 1]}, road=ROAD,
+                speed=20.0, indices=indices, f=full.f, progress=False)
+    ref = sweep("full_car", designs={"csf": sample[:, 0], "csr": sample[:, 1]}, road=ROAD,
+                speed=20.0, indices=indices, f=full.f, progress=False, method="reference")
+    for k in indices:
+        np.testing.assert_allclose(lhs.column(k), ref.column(k), rtol=1e-9)
+
+
+def test_design_list_over_speeds():
+    res = sweep("quarter_car", designs={"cs": [5e3, 15e3], "ks": [8e5, 1.2e6]}, road=ROAD,
+                speed=[10.0, 20.0], indices=["dlc.W"], progress=False)
+    assert res.parameters == ["cs", "ks", "speed"] and len(res) == 4
+    assert res.column("speed").tolist() == [10.0, 20.0, 10.0, 20.0]
+    one = sweep("quarter_car", designs={"cs": [15e3], "ks": [1.2e6]}, road=ROAD, speed=20.0,
+                indices=["dlc.W"], f=res.f, progress=False)
+    assert res.column("dlc.W")[3] == pytest.approx(one.column("dlc.W")[0], rel=1e-12)
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    (dict(parameters={"cs": [1e4]}, designs={"cs": [1e4]}), "give either parameters"),
+    (dict(designs={"cs": [1e4, 2e4], "ks": [1e6]}), "designs: every parameter needs one"),
+    (dict(designs={"cs": []}), "designs: 'cs' has no values"),
+    (dict(), "parameters: give at least one parameter"),
+])
+def test_bad_design_lists(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        sweep("quarter_car", road=ROAD, speed=20.0, progress=False, **kwargs)
