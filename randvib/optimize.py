@@ -34,6 +34,8 @@ class OptimumResult:
         The same as a vector in the evaluator's parameter order.
     values : dict of float
         Every index of the evaluator at the optimum.
+    gradient : dict of ndarray
+        Their gradients there ``{index: (P,)}`` [index unit per parameter unit].
     objective : str
     constraints : list of Constraint
     feasible : bool
@@ -52,6 +54,7 @@ class OptimumResult:
     design: dict[str, float]
     x: np.ndarray
     values: dict[str, float]
+    gradient: dict[str, np.ndarray]
     objective: str
     constraints: list[Constraint]
     feasible: bool
@@ -166,11 +169,12 @@ def minimize_index(ev, objective: str, x0=None, *, constraints=None, bounds=None
                    options=options or {})
     elapsed = time.perf_counter() - t0
     x = res.x * scale
-    values = ev.gradients(x).values
+    final = ev.gradients(x)
+    values = final.values
     feasible = all(_feasible(c, values[c.index]) for c in cons)
-    return OptimumResult(ev.design(x), x, dict(values), objective, cons, feasible,
-                         bool(res.success) and feasible, str(res.message), problem.count,
-                         elapsed, res)
+    return OptimumResult(ev.design(x), x, dict(values), final.gradient, objective, cons,
+                         feasible, bool(res.success) and feasible, str(res.message),
+                         problem.count, elapsed, res)
 
 
 def _feasible(c: Constraint, value: float, rtol: float = 1e-6) -> bool:
