@@ -71,6 +71,18 @@ def _apply(matrix: np.ndarray, V: np.ndarray) -> np.ndarray:
     return flat.reshape(*matrix.shape[:-1], *V.shape[1:])
 
 
+def _apply_sum(terms, P: int, a: int, tail: tuple) -> np.ndarray:
+    """``sum_k coeff_k * dmat_k @ V_k`` over terms ``(dmat (P, a, b), V (b, T, nf), coeff)``,
+    result (P, a, T, nf); only the parameters whose ``dmat`` is nonzero are multiplied (a
+    stiffness changes K and the output maps of its element, nothing else)."""
+    out = np.zeros((P, a, *tail), dtype=complex)
+    for dmat, V, coeff in terms:
+        nz = np.flatnonzero(np.any(dmat.reshape(P, -1) != 0.0, axis=1))
+        if nz.size:
+            out[nz] += coeff * _apply(dmat[nz], V)
+    return out
+
+
 def _solve_per_frequency(A: np.ndarray, R: np.ndarray) -> np.ndarray:
     """``A(f)^-1 R(f)`` for A (nf, n, n) and R (..., n, T, nf) (every leading index at once)."""
     lead = R.shape[:-3]
@@ -90,15 +102,15 @@ def _response_and_derivatives(ev: BatchedEvaluator, mats, dmats):
     Z = _solve_per_frequency(A, _apply(Kf, L) + s * _apply(Cf, L))      # (n, T, nf)
     sZ, sL = s * Z, s * L
     Y = _apply(Dq, Z) + _apply(Dv, sZ) + _apply(Da, s * sZ) + _apply(Ex, L) + _apply(Ev, sL)
-    R = _apply(dKf, L) + _apply(dCf, sL) - _apply(dK, Z) - _apply(dC, sZ) \
-        - _apply(dM, s * sZ)                                            # (P, n, T, nf)
+    P, n, p = len(dM), Z.shape[0], Y.shape[0]
+    R = _apply_sum([(dKf, L, 1.0), (dCf, sL, 1.0), (dK, Z, -1.0), (dC, sZ, -1.0),
+                    (dM, s * sZ, -1.0)], P, n, Z.shape[1:])             # (P, n, T, nf)
     X = _solve_per_frequency(A, R)                                      # (P, n, T, nf)
-    n = X.shape[1]
     Xc = np.moveaxis(X, 0, 1).reshape(n, -1, X.shape[-1])               # (n, P T, nf)
     DX = (_apply(Dq, Xc) + s * _apply(Dv, Xc) + (s * s) * _apply(Da, Xc))
-    DX = np.moveaxis(DX.reshape(DX.shape[0], X.shape[0], *X.shape[2:]), 1, 0)
-    dY = DX + _apply(dDq, Z) + _apply(dDv, sZ) + _apply(dDa, s * sZ) + _apply(dEx, L) \
-        + _apply(dEv, sL)
+    DX = np.moveaxis(DX.reshape(p, P, *X.shape[2:]), 1, 0)
+    dY = DX + _apply_sum([(dDq, Z, 1.0), (dDv, sZ, 1.0), (dDa, s * sZ, 1.0), (dEx, L, 1.0),
+                          (dEv, sL, 1.0)], P, p, Z.shape[1:])
     return Y, dY
 
 

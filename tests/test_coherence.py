@@ -173,3 +173,55 @@ def test_empirical_roll_is_continuous_in_the_track_difference():
     assert equal < roll(1.9, Empirical()) < roll(2.0, Empirical())
     published = Empirical(min_separation=1e-6)          # the printed formula at any width
     assert roll(1.81, published) / roll(1.8, published) > 1.4
+
+
+# ---------------------------------------------------------------- the same-track tolerance
+
+def _models(same_track=None):
+    kw = {} if same_track is None else {"same_track": same_track}
+    road = ISO8608("C", n_min=0.011, n_max=2.83)
+    return {"FullyCorrelated": FullyCorrelated(**kw), "Uncorrelated": Uncorrelated(**kw),
+            "Isotropic": Isotropic(road, **kw), "Empirical": Empirical(**kw),
+            "RationalCoherence": RationalCoherence(0.2, 2.0, **kw),
+            "Parkhilovskii": Parkhilovskii(road, road, **kw),
+            "Shift": Shift(0.3, **kw), "Shift(width)": Shift(0.3, 1.5, **kw)}
+
+
+#: defaults [m]: round-off for models continuous at zero separation, 5 cm for the two that
+#: jump there (module docstring of randvib.road.coherence)
+DEFAULTS = {"FullyCorrelated": 1e-6, "Uncorrelated": 0.05, "Isotropic": 1e-6,
+            "Empirical": 1e-6, "RationalCoherence": 1e-6, "Parkhilovskii": 1e-6,
+            "Shift": 0.05, "Shift(width)": 1e-6}
+
+
+@pytest.mark.parametrize("name", list(DEFAULTS))
+def test_every_model_has_a_documented_same_track_tolerance(name):
+    model = _models()[name]
+    assert model.same_track == DEFAULTS[name]
+    wide = _models(same_track=0.02)[name]
+    assert wide.same_track == 0.02 and "same_track=0.02" in repr(wide)
+    n = np.array([0.05, 0.5])
+    np.testing.assert_array_equal(wide(n, 0.019), 1.0)        # one track
+    if name != "FullyCorrelated":
+        assert not np.allclose(wide(n, 1.5), 1.0)             # distinct tracks
+
+
+def test_unequal_tracks_are_one_track_for_uncorrelated_roads():
+    """Issue 21: a car whose rear track is 0.1 mm narrower saw independent rear profiles.
+    With the 5 cm default its rear wheels run in the front tracks, as with equal tracks."""
+    import randvib as rv
+
+    road = ISO8608("C", n_min=0.011, n_max=2.83)
+    equal = rv.vehicles.passenger_car(track_r=1.522)
+    unequal = rv.vehicles.passenger_car(track_r=1.5219)
+    f = rv.default_frequency_grid(equal)
+    a = rv.ride_indices(equal, road, 22.0, f=f, coherence=Uncorrelated())
+    b = rv.ride_indices(unequal, road, 22.0, f=f, coherence=Uncorrelated())
+    assert b.pitch_accel_rms == pytest.approx(a.pitch_accel_rms, rel=1e-3)
+    split = rv.ride_indices(unequal, road, 22.0, f=f, coherence=Uncorrelated(same_track=0.0))
+    assert split.pitch_accel_rms > 1.03 * a.pitch_accel_rms
+
+
+def test_negative_same_track_is_refused():
+    with pytest.raises(ValueError, match="same_track: must be >= 0"):
+        Uncorrelated(same_track=-1.0)

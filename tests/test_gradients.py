@@ -92,3 +92,23 @@ def test_jacobian_rows_follow_indices(ev):
     J = ev.jacobian(X)
     assert J.shape == (len(INDICES), len(PARAMS))
     np.testing.assert_array_equal(J[INDICES.index("max.dlc")], ev.gradient(X)["max.dlc"])
+
+
+def test_heavy_full_car_gradients_match_central_differences():
+    """The same check on the 7-DOF heavy vehicle (eleven-DOF paper's Table A1 defaults):
+    every index type, the road isotropic (roll excited), masses, springs and dampers."""
+    params = ["ms", "ksf", "csr", "mur"]
+    ev = rv.Evaluator("full_car", ROAD, 20.0, INDICES, coherence=rv.road.Isotropic(),
+                      parameters=params, base=dict(karf=40e3))
+    x = np.array([18e3, 1.3e6, 21e3, 800.0])
+    g = ev.gradient(x)
+    for j in range(len(x)):
+        h = 1e-4 * x[j]
+        up, down = x.copy(), x.copy()
+        up[j] += h
+        down[j] -= h
+        t = ev.batch(np.stack([up, down]))
+        for k in INDICES:
+            fd = (t[k][0] - t[k][1]) / (2 * h)
+            scale = max(abs(v) for v in g[k])
+            assert g[k][j] == pytest.approx(fd, rel=1e-5, abs=1e-5 * scale), (k, params[j])
