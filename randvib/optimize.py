@@ -19,7 +19,7 @@ from scipy.optimize import minimize
 
 from .constraints import Constraint, parse_constraints
 
-__all__ = ["OptimumResult", "minimize_index"]
+__all__ = ["OptimumResult", "minimize_index", "scipy_problem"]
 
 
 @dataclass(frozen=True)
@@ -106,6 +106,47 @@ class _Scaled:
         return out
 
 
+def scipy_problem(ev, objective: str, constraints=None, *, scaled: bool = True) -> dict:
+    """The keyword arguments of :func:`scipy.optimize.minimize` for minimising ``objective``
+    of ``ev`` under index constraints: ``fun``, ``jac`` (exact gradients) and
+    ``constraints`` (inequality dicts ``g >= 0``, each divided by its bound). Add ``x0``,
+    ``method`` and ``bounds`` and call ``minimize``.
+
+    With ``scaled`` (default) the variables are the parameters over their reference values,
+    ``u = x / ev.vector(ev.reference)`` (of order one, as gradient-based optimisers need: in
+    N/m a spring's gradient is ~1e-6 and SLSQP stops at the start); else the parameters
+    themselves.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from scipy.optimize import minimize
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> ev = rv.Evaluator("quarter_car", road, 20.0, ["body_accel_rms", "static_sag.W"],
+    ...                   parameters=["ks"])
+    >>> res = minimize(x0=[1.0], method="SLSQP", bounds=[(0.2, 3.0)],
+    ...                **scipy_problem(ev, "body_accel_rms", "static_sag.W <= 0.08"))
+    >>> round(float(res.x[0]) * ev.reference["ks"] / 1e3)      # ms g / 0.08 m [kN/m]
+    545
+    """
+    cons = parse_constraints(constraints)
+    _check_indices(ev, objective, cons)
+    scale = ev.vector(ev.reference) if scaled else np.ones(len(ev.parameters))
+    problem = _Scaled(ev, objective, cons, np.abs(scale) + (scale == 0))
+    return {"fun": problem.fun, "jac": problem.jac,
+            "constraints": problem.constraint_functions()}
+
+
+def _check_indices(ev, objective: str, cons: list[Constraint]) -> None:
+    if objective not in ev.indices:
+        raise ValueError(f"objective: {objective!r} is not an index of the evaluator "
+                         f"({ev.indices})")
+    for c in cons:
+        if c.index not in ev.indices:
+            raise ValueError(f"constraints: {c.index!r} is not an index of the evaluator "
+                             f"({ev.indices}); add it to its indices")
+
+
 def minimize_index(ev, objective: str, x0=None, *, constraints=None, bounds=None,
                    method: str = "SLSQP", options: dict | None = None) -> OptimumResult:
     """Minimise ``objective`` over the evaluator's parameters subject to index constraints.
@@ -148,14 +189,8 @@ def minimize_index(ev, objective: str, x0=None, *, constraints=None, bounds=None
     >>> round(opt.design["ks"] / 1e3), round(opt.values["body_accel_rms"], 3)
     (545, 1.585)
     """
-    if objective not in ev.indices:
-        raise ValueError(f"objective: {objective!r} is not an index of the evaluator "
-                         f"({ev.indices})")
     cons = parse_constraints(constraints)
-    for c in cons:
-        if c.index not in ev.indices:
-            raise ValueError(f"constraints: {c.index!r} is not an index of the evaluator "
-                             f"({ev.indices}); add it to its indices")
+    _check_indices(ev, objective, cons)
     scale = np.array([abs(ev.reference[p]) or 1.0 for p in ev.parameters])
     start = ev.vector(ev.reference if x0 is None else x0)
     box = _bounds(ev, bounds, scale)

@@ -103,3 +103,20 @@ def test_bad_problems(ev, kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         minimize_index(ev, args.pop("objective"), **args)
+
+
+def test_scipy_problem_plugs_into_minimize():
+    """The scaled problem in scipy's own minimize reaches the sag-limited optimum; the
+    unscaled one evaluates the same functions."""
+    from scipy.optimize import minimize
+
+    from randvib.optimize import scipy_problem
+
+    ev = rv.Evaluator("quarter_car", ROAD, 20.0, ["body_accel_rms", "static_sag.W"],
+                      parameters=["ks"])
+    res = minimize(x0=[1.0], method="SLSQP", bounds=[(0.2, 3.0)],
+                   **scipy_problem(ev, "body_accel_rms", "static_sag.W <= 0.08"))
+    assert res.x[0] * 1e6 == pytest.approx(4450.0 * 9.80665 / 0.08, rel=1e-6)
+    problem = scipy_problem(ev, "body_accel_rms", scaled=False)
+    assert problem["fun"]([1e6]) == ev([1e6])["body_accel_rms"]
+    assert problem["jac"]([1e6])[0] == ev.gradient([1e6])["body_accel_rms"][0]
