@@ -50,9 +50,10 @@ def test_reproduction_huge_requests_are_refused_before_allocating(one_gb):
         rv.analyze(car, ROAD, 20.0, np.geomspace(0.05, 80.0, 3_000_000))
     with pytest.raises(WorkTooLargeError, match="length: a profile of 1e"):
         rv.road.synthesize(ROAD, length=1e9, dx=0.1, rng=1)
-    with pytest.raises(WorkTooLargeError, match=r"parameters: a grid of 1e\+06 designs"):
-        rv.sweep("quarter_car", {"cs": np.linspace(1e3, 2e4, 1000),
-                                 "ks": np.linspace(2e5, 1e6, 1000)}, ROAD, 20.0)
+    # (results are stored column-wise: 10^6 designs fit; 10^8 do not)
+    with pytest.raises(WorkTooLargeError, match=r"parameters: a grid of 1e\+08 designs"):
+        rv.sweep("quarter_car", {"cs": np.linspace(1e3, 2e4, 10_000),
+                                 "ks": np.linspace(2e5, 1e6, 10_000)}, ROAD, 20.0)
     res = rv.analyze(rv.vehicles.full_car(), ROAD, 20.0, np.geomspace(0.05, 80.0, 200_000))
     with pytest.raises(MemoryError, match="labels: the full spectral matrix"):
         _ = res.spectrum.data
