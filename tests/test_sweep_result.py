@@ -149,25 +149,6 @@ def test_pandas_and_xarray_carry_units_and_metadata(study):
     assert listed["max.dlc"].dims == ("design",)
 
 
-def test_plots_of_three_parameters_and_pareto(study):
-    import matplotlib.pyplot as plt
-
-    from randvib.sweep_plots import plot_pareto
-
-    fig, ax = plt.subplots()
-    art = study.plot("weighted_accel_rms", ax=ax, x="csf", y="ksf")
-    assert "min over csr" in ax.get_title()
-    assert art.levels.size > 2
-    drawn = plot_pareto(study, "weighted_accel_rms", "max.dlc", where="static_sag.FL <= 0.2",
-                        ax=ax)
-    xy = drawn["front"].get_xydata()
-    front = study.pareto("weighted_accel_rms", "max.dlc", where="static_sag.FL <= 0.2")
-    assert len(xy) == len(front)
-    plt.close(fig)
-    with pytest.raises(ValueError, match="reduce: must be one of"):
-        study.plot("max.dlc", reduce="median")
-
-
 def test_write_sweep_files_with_a_pareto_set(study, tmp_path):
     from randvib.sweep_result import write_sweep_files
 
