@@ -239,7 +239,8 @@ class Evaluator:
 
     def elasticities(self, design) -> dict[str, dict[str, float]]:
         """Normalised sensitivities ``(p / I) dI/dp`` (the % change of each index per % of
-        each parameter): ``{index: {parameter: elasticity}}``."""
+        each parameter): ``{index: {parameter: elasticity}}``; NaN for an index whose value
+        is exactly 0 (no relative change is defined)."""
         x = self.vector(design)
         g = self.gradients(x)
         return {k: {p: float(x[j] * g.gradient[k][j] / g.values[k]) if g.values[k] else

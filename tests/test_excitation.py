@@ -150,12 +150,13 @@ def test_excitation_cache_reuses_equal_values_only():
     from randvib.road.excitation import EXCITATION_CACHE
 
     EXCITATION_CACHE.clear()
+    hits = EXCITATION_CACHE.hits
     wheels = [("FL", 1.2, 0.76), ("FR", 1.2, -0.76), ("RL", -1.8, 0.755), ("RR", -1.8, -0.755)]
     f = np.geomspace(0.5, 30.0, 64)
     args = (ISO8608("C"), f, 22.0, wheels)
     a = excitation(*args, coherence=Isotropic())
     b = excitation(ISO8608("C"), f.copy(), 22.0, list(wheels), coherence=Isotropic())
-    assert b is a and EXCITATION_CACHE.hits == 1
+    assert b is a and EXCITATION_CACHE.hits == hits + 1
     c = excitation(*args[:2], 23.0, wheels, coherence=Isotropic())      # another speed
     assert c is not a
     fresh = excitation(*args, coherence=Isotropic(), cache=False)
