@@ -77,7 +77,7 @@ def body_modes(M: np.ndarray, K: np.ndarray, dofs: Sequence[str]) -> BodyModes:
     Examples
     --------
     >>> import numpy as np
-    >>> m, k = 400.0, 16e3 * np.pi ** 2                 # sqrt(k/m)/(2 pi) = 1 Hz
+    >>> m, k = 400.0, 1600.0 * np.pi ** 2               # sqrt(k/m)/(2 pi) = 1 Hz
     >>> modes = body_modes(np.diag([m]), np.diag([k]), ["body.z"])
     >>> round(float(modes.frequency["bounce"][0]), 12)
     1.0
