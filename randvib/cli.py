@@ -247,8 +247,9 @@ def _cmd_sweep(args) -> int:
         raise SpecError(f"{spec.source}: sweep: missing [sweep] table")
     sw = spec.sweep
     label, road = spec.roads[sw["road"]]
+    expected = ("sweep.csv", "sweep.json") + (("pareto.csv",) if sw.get("pareto") else ())
     with OutputFolder(args.output, kind="sweep", force=args.force,
-                      expected=("sweep.csv", "sweep.json")) as folder:
+                      expected=expected) as folder:
         executor = None
         if args.workers > 1:
             from concurrent.futures import ProcessPoolExecutor
@@ -257,11 +258,15 @@ def _cmd_sweep(args) -> int:
         try:
             say = _progress(args)
             if say is not None:
-                sizes = [len(v) for v in sw["parameters"].values()]
+                if sw.get("designs") is not None:
+                    sizes = [len(next(iter(sw["designs"].values())))]
+                else:
+                    sizes = [len(v) for v in sw["parameters"].values()]
                 sizes += [len(sw["speed"])] if isinstance(sw["speed"], list) else []
                 say(f"sweeping {int(np.prod(sizes))} designs on {label} "
                     f"({args.workers} worker(s))")
             res = sweep(spec.vehicle_model, sw["parameters"], road, sw["speed"],
+                        designs=sw.get("designs"),
                         indices=sw["indices"], base=spec.vehicle_parameters,
                         coherence=spec.coherence, f=spec.f, executor=executor,
                         workers=args.workers if executor is not None else None,
@@ -270,7 +275,7 @@ def _cmd_sweep(args) -> int:
             if executor is not None:
                 executor.shutdown()
         with folder.staging() as stage:
-            write_sweep_files(res, stage)
+            write_sweep_files(res, stage, pareto=sw.get("pareto"), where=sw.get("where"))
     kmh = [3.6 * v for v in np.atleast_1d(sw["speed"])]
     at = f"{kmh[0]:.0f} km/h" if len(kmh) == 1 else f"{len(kmh)} speeds {min(kmh):.0f}–" \
         f"{max(kmh):.0f} km/h"
@@ -279,6 +284,11 @@ def _cmd_sweep(args) -> int:
         r = min(res.rows, key=lambda row, i=i: row[i])
         params = ", ".join(f"{p}={r[p]:.6g}" for p in res.parameters)
         print(f"  lowest {i}: {r[i]:.5g} at {params}")
+    if sw.get("pareto"):
+        front = res.pareto(*sw["pareto"], where=sw.get("where"))
+        cons = f" satisfying {', '.join(sw['where'])}" if sw.get("where") else ""
+        print(f"  Pareto set of {', '.join(sw['pareto'])}{cons}: {len(front)} designs "
+              "(pareto.csv)")
     return 0
 
 

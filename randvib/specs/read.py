@@ -466,20 +466,50 @@ def _sweep_data(table, vehicle: dict, road: dict, err: Reporter) -> dict | None:
     if table is None:
         return None
     known_keys(table_of(table, "sweep", err), SCHEMA["sweep"], "sweep.", err)
-    if "parameters" not in table:
-        err("sweep.parameters", "missing: a table of parameter = [values]")
-    params = table_of(table["parameters"], "sweep.parameters", err)
+    if ("parameters" in table) == ("designs" in table):
+        err("sweep.parameters", "give a grid (parameters = {p = [values]}) or a design list "
+                                "(designs = {p = [values]}), one of them")
+    which = "parameters" if "parameters" in table else "designs"
+    params = table_of(table[which], f"sweep.{which}", err)
     if not params:
-        err("sweep.parameters", "must name at least one parameter")
+        err(f"sweep.{which}", "must name at least one parameter")
     if vehicle["model"] == "custom":
-        err("sweep.parameters", "sweeps need a library vehicle model")
-    grid = _library_params(vehicle["model"], params, "sweep.parameters", err, lists=True)
+        err(f"sweep.{which}", "sweeps need a library vehicle model")
+    grid = _library_params(vehicle["model"], params, f"sweep.{which}", err, lists=True)
+    if which == "designs" and len({len(v) for v in grid.values()}) > 1:
+        err("sweep.designs", "every parameter needs one value per design, got lengths "
+                             f"{ {k: len(v) for k, v in grid.items()} }")
     if "speed" in table and "speed_kmh" in table:
         err("sweep.speed", "give speed (m/s) or speed_kmh, not both")
     key, scale = ("speed", 1.0) if "speed" in table else ("speed_kmh", 1 / 3.6)
     raw = table.get(key, 72.0)
     speeds = [v * scale for v in numbers(raw, f"sweep.{key}", err, positive=True)]
     indices = strings(table.get("indices", ["weighted_accel_rms"]), "sweep.indices", err)
-    return {"parameters": grid, "road": _road_index(table.get("road", 0), road, "sweep.road",
-                                                    err),
-            "speed": speeds if isinstance(raw, list) else speeds[0], "indices": indices}
+    out = {"parameters": grid if which == "parameters" else None,
+           "road": _road_index(table.get("road", 0), road, "sweep.road", err),
+           "speed": speeds if isinstance(raw, list) else speeds[0], "indices": indices}
+    if which == "designs":
+        out["designs"] = grid
+    if "pareto" in table:
+        front = strings(table["pareto"], "sweep.pareto", err)
+        if len(front) < 2:
+            err("sweep.pareto", f"a Pareto front needs two or more indices, got {front}")
+        unknown = [i for i in front if i not in indices]
+        if unknown:
+            err("sweep.pareto", f"{unknown} are not among sweep.indices {indices}")
+        out["pareto"] = front
+    if "where" in table:
+        from ..constraints import parse_constraints
+
+        where = strings(table["where"], "sweep.where", err)
+        try:
+            parsed = parse_constraints(where)
+        except (ValueError, TypeError) as exc:
+            err("sweep.where", str(exc))
+        missing = [c.index for c in parsed if c.index not in indices]
+        if missing:
+            err("sweep.where", f"constrains {missing}, which are not among sweep.indices")
+        if "pareto" not in out:
+            err("sweep.where", "constraints apply to the Pareto set: give sweep.pareto too")
+        out["where"] = where
+    return out

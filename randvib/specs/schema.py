@@ -230,6 +230,12 @@ SCHEMA: dict[str, dict[str, Key]] = {
     "comfort": {"exposure_h": Key("number in (0, 24]", "daily exposure for the eVDV and the "
                                   "ISO 2631-1 Annex B caution zone", "h", 8.0)},
     "sweep": {"parameters": Key("table of lists", "model parameter = [values] (a full grid)"),
+              "designs": Key("table of lists", "model parameter = [values], all lists of one "
+                             "length: a design list (row i is design i) instead of a grid"),
+              "pareto": Key("list of strings", "two or more of the indices: also write the "
+                            "non-dominated designs (pareto.csv, pareto.png)"),
+              "where": Key("list of strings", "constraints of the Pareto set, e.g. "
+                           "'max.dlc <= 0.3' or '0.9 <= body_frequency <= 1.4'"),
               "road": Key("string or integer", "road class (or index) to sweep on", default=0),
               "speed_kmh": Key("number or list", "speed(s); a list adds a 'speed' axis",
                                "km/h", 72.0),
