@@ -68,6 +68,9 @@ def layer_of(module: str) -> str:
              "fatigue": "Analysis", "divergence": "Analysis", "periodic": "Analysis",
              "active": "Analysis", "nonlinear": "Analysis",
              "sweep": "Studies", "batched": "Studies", "sweep_result": "Studies",
+             "_memo": "Base", "gradients": "Studies", "evaluator": "Studies",
+             "optimize": "Studies", "pareto": "Studies", "duty_cycle": "Studies",
+             "constraints": "Studies", "sweep_plots": "Studies",
              "cli": "Face", "specs": "Face",
              "report": "Face", "plotting": "Face", "__init__": "Face", "_version": "Base",
              "references": "Base"}
