@@ -77,6 +77,12 @@ def layered_section(spec, ref) -> dict:
                      for w in caught})
     for w in caught:                                 # (and in the report's warning list)
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return {**_summary(p, pav, asphalt, subgrade, modulus, ref, y, x, out, checks),
+            **_damage(path, out, modulus)}
+
+
+def _damage(path, out: dict, modulus: float) -> dict:
+    """Expected fatigue and rutting damage per pass of each wheel on the path."""
     _, _, mt, st = out["strain_t"]
     _, _, mv, sv = out["strain_v"]
     fatigue = expected_damage_per_pass(mt, st, ASPHALT_INSTITUTE_FATIGUE, modulus=modulus)
@@ -88,6 +94,16 @@ def layered_section(spec, ref) -> dict:
              "strain_v_mean": float(mv[j]), "strain_v_std": float(sv[j]),
              "fatigue": float(fatigue[j]), "rutting": float(rutting[j])}
             for j, w in enumerate(path)]
+    return {"wheels": rows,
+            "fatigue_per_pass": float(np.sum(fatigue)),
+            "rutting_per_pass": float(np.sum(rutting)),
+            "fatigue_dynamic_factor": float(np.sum(fatigue) / np.sum(fatigue0)),
+            "rutting_dynamic_factor": float(np.sum(rutting) / np.sum(rutting0)),
+            "fatigue_law": ASPHALT_INSTITUTE_FATIGUE.name,
+            "rutting_law": ASPHALT_INSTITUTE_RUTTING.name}
+
+
+def _summary(p, pav, asphalt, subgrade, modulus, ref, y, x, out, checks) -> dict:
     return {
         "kind": "layered", "model": f"{p['preset']}" + (" (viscoelastic asphalt)"
                                                         if p.get("viscoelastic") else ""),
@@ -101,13 +117,6 @@ def layered_section(spec, ref) -> dict:
         **{f"{k}_std": v[1].tolist() for k, v in out.items()},
         "max_mean": float(np.max(out["deflection"][0])),
         "max_std": float(np.max(out["deflection"][1])),
-        "wheels": rows,
-        "fatigue_per_pass": float(np.sum(fatigue)),
-        "rutting_per_pass": float(np.sum(rutting)),
-        "fatigue_dynamic_factor": float(np.sum(fatigue) / np.sum(fatigue0)),
-        "rutting_dynamic_factor": float(np.sum(rutting) / np.sum(rutting0)),
-        "fatigue_law": ASPHALT_INSTITUTE_FATIGUE.name, "rutting_law":
-            ASPHALT_INSTITUTE_RUTTING.name,
         "checks": checks,
         "verdict": "passed: the wavenumber and angular quadratures resolve the response"
         if not checks else "see the checks: the numbers depend on the quadrature",

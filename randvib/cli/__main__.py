@@ -1,0 +1,7 @@
+"""``python -m randvib.cli``."""
+
+import sys
+
+from . import main
+
+sys.exit(main())
