@@ -89,13 +89,20 @@ class EndBehaviour:
             return (self.high >= -1.0 - 1e-9) | (self.low <= -1.0 + 1e-9)
 
 
-def _far_psd(maps, f: np.ndarray, L: np.ndarray) -> np.ndarray:
-    """``sum_t |(H L)_{pt}|²`` (B, p, nf) from the real modal form, road factor L (N, T, nf)."""
+def _far_responses(maps, f: np.ndarray, L: np.ndarray):
+    """The far PSDs ``sum_t |(H L)_{pt}|²`` of the road and those of independent wheel
+    inputs of the same level, each (B, p, nf), from ONE evaluation of the modal form on the
+    road factor and the independent factor side by side (columns ``T + N``)."""
+    N, T, nf = L.shape
+    G_road = np.sum(np.abs(L) ** 2, axis=(0, 1)) / N
+    both = np.empty((N, T + N, nf), complex)
+    both[:, :T] = L
+    both[:, T:] = np.sqrt(G_road) * np.eye(N)[:, :, None]
     B, p = maps.G.shape[:2]
-    T = L.shape[1]
-    with ResponseEvaluator(2.0 * np.pi * f, L, maps.c0.shape[1], p, B) as evaluate:
-        Y = evaluate(maps).reshape(B, p, T, f.size, 2)
-        return np.sum(Y ** 2, axis=(2, 4))
+    with ResponseEvaluator(2.0 * np.pi * f, both, maps.c0.shape[1], p, B) as evaluate:
+        Y = evaluate(maps).reshape(B, p, T + N, nf, 2)
+        Y2 = Y * Y
+        return G_road, Y2[:, :, :T].sum(axis=(2, 4)), Y2[:, :, T:].sum(axis=(2, 4))
 
 
 def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBehaviour:
@@ -104,7 +111,8 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
 
     An output whose far PSD is below ``1e-14`` of what its wheels would give with
     independent inputs cancels to round-off there (e.g. a roll on a single-profile road): it
-    vanishes, it has no trend.
+    vanishes, it has no trend. Both far bands are evaluated in one excitation and one
+    modal evaluation.
     """
     B, p = maps.G.shape[:2]
     s_low, s_high = road.tail_slopes()
@@ -112,22 +120,25 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     f_low, f_high = _far_grids(fn, speed, wheel_positions)
     out = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
     orders = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
-    for where, slope, f in (("low", s_low, f_low), ("high", s_high, f_high)):
-        if slope is None or not np.isfinite(slope):
-            continue
-        L = excitation(road, f, speed, wheel_positions, coherence=coherence).factor
-        N = L.shape[0]
-        G_road = np.sum(np.abs(L) ** 2, axis=(0, 1)) / N
+    ends = [(where, slope, f) for where, slope, f in (("low", s_low, f_low),
+                                                      ("high", s_high, f_high))
+            if slope is not None and np.isfinite(slope)]
+    if not ends:
+        return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
+    f_all = np.concatenate([f for _, _, f in ends])
+    L = excitation(road, f_all, speed, wheel_positions, coherence=coherence).factor
+    G_road_all, G_y_all, reference_all = _far_responses(maps, f_all, L)
+    for k, (where, slope, f) in enumerate(ends):
+        band = slice(k * f.size, (k + 1) * f.size)
+        G_road = G_road_all[band]
         if not np.all(G_road > 0):
             continue
-        G_y = _far_psd(maps, f, L)                                      # (B, p, nfar)
-        independent = np.sqrt(G_road) * np.eye(N)[:, :, None]           # (N, N, nfar)
-        reference = _far_psd(maps, f, independent.astype(complex))
+        G_y, reference = G_y_all[..., band], reference_all[..., band]
         vanishes = G_y.mean(axis=-1) <= _ZERO * reference.mean(axis=-1)
-        k = _order(_band_slope(f, G_y) - _band_slope(f, G_road))
-        exponent = 2.0 * k + slope
+        k_order = _order(_band_slope(f, G_y) - _band_slope(f, G_road))
+        exponent = 2.0 * k_order + slope
         out[where] = np.where(vanishes, np.nan, exponent)
-        orders[where] = np.where(vanishes, np.nan, k)
+        orders[where] = np.where(vanishes, np.nan, k_order)
     return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
 
 

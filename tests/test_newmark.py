@@ -80,8 +80,9 @@ def test_fast_path_equals_reference_loop(block, monkeypatch):
     v0 = rng.normal(size=car.n_dof) * 1e-2
     nm_mod = importlib.import_module("randvib.timedomain.newmark")
 
-    orig = nm_mod._filtered
-    monkeypatch.setattr(nm_mod, "_filtered", lambda rec, p, x0: orig(rec, p, x0, block=block))
+    orig = nm_mod.run_sections
+    monkeypatch.setattr(nm_mod, "run_sections",
+                        lambda sec, p, x0, extra=None: orig(sec, p, x0, extra, block=block))
     fast = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="filter")
     ref = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="reference")
     for name in ("u", "v", "a"):

@@ -1,6 +1,7 @@
 """Road roughness: PSD models, coherence between tracks, the multi-wheel excitation, and
 measured profiles (IRI family, filters, file formats, measured spectra)."""
 
+from .._lazy import install
 from .coherence import (
     Coherence,
     Empirical,
@@ -18,12 +19,6 @@ from .excitation import (
     track_coherence_matrix,
     track_layout,
 )
-from .filters import butterworth_gain, high_pass, low_pass, moving_average, moving_average_gain
-from .formats import read_erd, read_profile_csv, write_erd, write_profile_csv
-from .iri import GoldenCarRun, SegmentIRI, hri, iri, mri
-from .joints import SHAPES, Joints
-from .measured import MeasuredRoad, SectionPSD, section_psd, welch_dof
-from .profile import ISOClassEstimate, Profile, estimate_iso_class, synthesize, welch_psd
 from .psd import (
     GBT7031,
     ISO8608,
@@ -45,14 +40,45 @@ from .psd_forms import (
     SecondOrderRational,
     SecondOrderResonant,
 )
-from .roughness import (
-    Exceedance,
-    LocalizedRoughness,
-    RideNumber,
-    localized_roughness,
-    ride_number,
-)
-from .wheels import WheelInputs, profile_inputs, wheel_inputs
+
+#: Names imported on first use (their modules need scipy.signal, scipy.stats or
+#: scipy.integrate, which an analysis never does): name -> (module, attribute).
+_LAZY = {
+    "butterworth_gain": ("filters", "butterworth_gain"),
+    "high_pass": ("filters", "high_pass"),
+    "low_pass": ("filters", "low_pass"),
+    "moving_average": ("filters", "moving_average"),
+    "moving_average_gain": ("filters", "moving_average_gain"),
+    "read_erd": ("formats", "read_erd"),
+    "read_profile_csv": ("formats", "read_profile_csv"),
+    "write_erd": ("formats", "write_erd"),
+    "write_profile_csv": ("formats", "write_profile_csv"),
+    "GoldenCarRun": ("iri", "GoldenCarRun"),
+    "SegmentIRI": ("iri", "SegmentIRI"),
+    "hri": ("iri", "hri"),
+    "iri": ("iri", "iri"),
+    "mri": ("iri", "mri"),
+    "SHAPES": ("joints", "SHAPES"),
+    "Joints": ("joints", "Joints"),
+    "MeasuredRoad": ("measured", "MeasuredRoad"),
+    "SectionPSD": ("measured", "SectionPSD"),
+    "section_psd": ("measured", "section_psd"),
+    "welch_dof": ("measured", "welch_dof"),
+    "ISOClassEstimate": ("profile", "ISOClassEstimate"),
+    "Profile": ("profile", "Profile"),
+    "estimate_iso_class": ("profile", "estimate_iso_class"),
+    "synthesize": ("profile", "synthesize"),
+    "welch_psd": ("profile", "welch_psd"),
+    "Exceedance": ("roughness", "Exceedance"),
+    "LocalizedRoughness": ("roughness", "LocalizedRoughness"),
+    "RideNumber": ("roughness", "RideNumber"),
+    "localized_roughness": ("roughness", "localized_roughness"),
+    "ride_number": ("roughness", "ride_number"),
+    "WheelInputs": ("wheels", "WheelInputs"),
+    "profile_inputs": ("wheels", "profile_inputs"),
+    "wheel_inputs": ("wheels", "wheel_inputs"),
+}
+
 
 __all__ = [
     "GBT7031",
@@ -119,3 +145,5 @@ __all__ = [
     "write_erd",
     "write_profile_csv",
 ]
+
+install(__name__, _LAZY, function_over_module=("iri",))

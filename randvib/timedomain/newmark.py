@@ -18,8 +18,9 @@ Constant matrices (:func:`newmark`): because equilibrium holds at every step
 (``M a_i = p_i - C v_i - K u_i``), the scheme is a linear recurrence
 ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i`` in ``x = [u, v]`` (:func:`newmark_recurrence`).
 Two implementations are kept: a plain allocation-free loop (the reference) and a fast path
-that diagonalises ``A`` once and runs each of its 2n modal first-order recursions through
-``scipy.signal.lfilter`` (compiled), in blocks of bounded memory. They agree to round-off.
+that diagonalises ``A`` once and runs each complex pair of modes as one real second-order
+section through ``scipy.signal.lfilter`` (compiled; :mod:`randvib.timedomain.sections`),
+the states by one real GEMM, in blocks of bounded memory. They agree to round-off.
 
 Time-varying matrices (:func:`newmark_varying`, a vehicle coupled to a structure through
 moving contact points): the step itself (:func:`newmark_step`), ``K_hat`` factorised afresh
@@ -40,10 +41,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy import signal
 
+from .._threads import hot_path
 from .._validate import check_finite_array, check_positive, check_square_symmetric, choice
 from ..warnings import NumericalStabilityWarning, warn
+from .sections import modal_sections, run_sections
 
 __all__ = ["NewmarkConstants", "NewmarkResult", "equilibrium_acceleration", "newmark",
            "newmark_recurrence", "newmark_step", "newmark_varying"]
@@ -53,12 +55,13 @@ SCHEMES = {"average": (0.5, 0.25), "linear": (0.5, 1.0 / 6.0)}
 
 @dataclass
 class NewmarkResult:
-    """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]."""
+    """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
+    (``a`` is None when :func:`newmark` was asked not to compute it)."""
 
     t: np.ndarray
     u: np.ndarray
     v: np.ndarray
-    a: np.ndarray
+    a: np.ndarray | None
 
 
 @dataclass(frozen=True)
@@ -209,46 +212,6 @@ def _loop(rec: Recurrence, p: np.ndarray, x0: np.ndarray) -> np.ndarray:
     return x
 
 
-def _filtered(rec: Recurrence, p: np.ndarray, x0: np.ndarray, block: int = 262144):
-    """Fast path: modal decomposition of A, one compiled first-order filter per mode.
-
-    ``A = V diag(lam) V^-1``; the modal coordinates ``w = V^-1 x`` obey
-    ``w_{i+1} = lam w_i + r_{i+1}``. A is real, so only one eigenvalue of each complex-conjugate
-    pair is filtered and ``x = sum_real V w + 2 Re(sum_pairs V w)``. Returns None when V is
-    ill-conditioned (a nearly defective A), for the caller to fall back to the loop.
-    """
-    lam, V = np.linalg.eig(rec.A)
-    if np.linalg.cond(V) > 1e8:
-        return None
-    Vinv = np.linalg.inv(V)
-    tol = 1e-12 * max(1.0, float(np.abs(lam).max()))
-    real = np.abs(lam.imag) <= tol
-    keep = np.flatnonzero(real | (lam.imag > tol))
-    weight = np.where(real[keep], 1.0, 2.0)
-    lam_k, V_k = lam[keep], V[:, keep] * weight
-    G1, G0 = Vinv[keep] @ rec.B1, Vinv[keep] @ rec.B0
-    G1r, G1i, G0r, G0i = G1.real.T.copy(), G1.imag.T.copy(), G0.real.T.copy(), G0.imag.T.copy()
-    Vr, Vi = V_k.real.T.copy(), V_k.imag.T.copy()
-    nt, m = p.shape[0], rec.A.shape[0]
-    out = np.empty((nt, m))
-    out[0] = x0
-    cur = (Vinv[keep] @ x0.astype(complex))
-    start = 1
-    while start < nt:
-        stop = min(start + block, nt)
-        pa, pb = p[start:stop], p[start - 1:stop - 1]
-        r = (pa @ G1r + pb @ G0r) + 1j * (pa @ G1i + pb @ G0i)          # (len, modes)
-        rt = np.ascontiguousarray(r.T)
-        wb = np.empty_like(rt)
-        for k in range(lam_k.size):
-            wb[k], _ = signal.lfilter([1.0], [1.0, -lam_k[k]], rt[k],
-                                      zi=np.array([lam_k[k] * cur[k]]))
-        cur = wb[:, -1].copy()
-        out[start:stop] = wb.real.T @ Vr - wb.imag.T @ Vi
-        start = stop
-    return out
-
-
 def _check_stability(M, K, constants: NewmarkConstants) -> None:
     """Warn when a conditionally stable scheme (2 beta < gamma) exceeds its undamped limit
     ``w dt <= 1 / sqrt(gamma/2 - beta)`` for the highest natural frequency."""
@@ -270,7 +233,8 @@ def _check_stability(M, K, constants: NewmarkConstants) -> None:
 
 
 def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float | None = None,
-            scheme: str = "average", u0=None, v0=None, method: str = "auto") -> NewmarkResult:
+            scheme: str = "average", u0=None, v0=None, method: str = "auto",
+            accelerations: bool = True) -> NewmarkResult:
     """Integrate ``M u'' + C u' + K u = p(t)`` with the Newmark-beta method.
 
     Parameters
@@ -290,8 +254,12 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         Initial displacement and velocity (default zero); the initial acceleration follows
         from equilibrium.
     method : {"auto", "filter", "reference"}
-        ``"filter"``: modal recursion through ``scipy.signal.lfilter`` (fast, default via
-        ``"auto"``); ``"reference"``: the plain step-by-step loop.
+        ``"filter"``: real modal sections through ``scipy.signal.lfilter`` (fast, default
+        via ``"auto"``; the loop when the modes are nearly defective); ``"reference"``: the
+        plain step-by-step loop.
+    accelerations : bool
+        Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
+        about a third of the time.
 
     Returns
     -------
@@ -329,11 +297,17 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     _check_stability(Mm, Km, constants)
     rec = newmark_recurrence(Mm, Cm, Km, constants.dt, constants.beta, constants.gamma)
     x0 = np.concatenate([u0, v0])
-    x = None
-    if method in ("auto", "filter"):
-        x = _filtered(rec, p, x0)
-    if x is None:
-        x = _loop(rec, p, x0)
-    u, v = x[:, :n], x[:, n:]
-    a = (p - v @ Cm.T - u @ Km.T) @ rec.Minv.T
+    with hot_path():
+        X = None
+        if method in ("auto", "filter"):
+            sec = modal_sections(rec.A, rec.B1, rec.B0)
+            if sec is not None:
+                # a = Minv (p - K u - C v): rows of the same products when asked
+                extra = (-rec.Minv @ np.hstack([Km, Cm]), rec.Minv) if accelerations else None
+                X = run_sections(sec, p, x0, extra)
+                u, v, a = X[:n].T, X[n:2 * n].T, (X[2 * n:].T if accelerations else None)
+        if X is None:
+            x = _loop(rec, p, x0)
+            u, v = x[:, :n], x[:, n:]
+            a = (p - v @ Cm.T - u @ Km.T) @ rec.Minv.T if accelerations else None
     return NewmarkResult(np.arange(p.shape[0]) * constants.dt, u, v, a)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._threads import limited
 from .._validate import as_frequency_grid, choice
 from ..warnings import GridResolutionWarning, warn
 from .realmodal import SINGULAR_ON_GRID, ResponseEvaluator
@@ -88,6 +89,7 @@ def _modal_frf(vehicle, maps, f, method) -> np.ndarray | None:
     return np.ascontiguousarray(Y[0].view(complex).reshape(p, N, nf).transpose(2, 0, 1))
 
 
+@limited
 def _solve(vehicle, f) -> np.ndarray:
     w = _TWO_PI * f
     A = (vehicle.K[None] - (w ** 2)[:, None, None] * vehicle.M[None]

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._threads import limited
 from .._workspace import borrow, give_back
 
 __all__ = ["RealModalMaps", "ResponseEvaluator", "real_modal_maps"]
@@ -97,6 +98,7 @@ def _apply_block(J11, J12, J21, J22, X: np.ndarray) -> np.ndarray:
     return out
 
 
+@limited
 def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None:
     """The real modal form of ``B`` designs; None if the eigenvectors are ill-conditioned.
 
@@ -245,6 +247,7 @@ class ResponseEvaluator:
         self._own = []
         self.Z = self.L3 = self.inv = self.Y = None
 
+    @limited
     def __call__(self, maps: RealModalMaps, out: np.ndarray | None = None) -> np.ndarray:
         """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf).
 

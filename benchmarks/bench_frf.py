@@ -1,0 +1,60 @@
+"""The FRF pipeline (7-DOF full car, 4096 f, 12 outputs, ride indices) against three
+baselines and against a floor measured on this CPU."""
+
+from __future__ import annotations
+
+import numpy as np
+from baselines import common, frf
+from timing import best, gemm_rate
+
+import randvib as rv
+from randvib.ride import RideIndices
+
+
+def floor_flops(n: int, N: int, T: int, p: int, nf: int) -> float:
+    """Flops of the minimal computation: the real modal form's two real-times-complex GEMMs,
+    numerators ``(2n x 3N) @ (3N x 2 T nf)`` and outputs ``(p x (2n + 2N)) @ (.. x 2 T nf)``
+    (rank-T road input, real arithmetic on the float view of complex columns)."""
+    cols = 2 * T * nf
+    return 2.0 * (2 * n) * (3 * N) * cols + 2.0 * p * (2 * n + 2 * N) * cols
+
+
+def run(nf: int, repeat: int) -> dict:
+    car = rv.vehicles.full_car()
+    f = common.grid(nf)
+    road, coh = common.road(), common.coherence()
+
+    def ours(check: bool = False):
+        car._cache.clear()
+        res = rv.analyze(car, road, common.SPEED, f, coherence=coh,
+                         outputs=common.RIDE_OUTPUTS, check_grid=check)
+        RideIndices.from_analysis(res, check=check)
+        return res
+
+    ref = common.randvib_stats(ours())
+    sys = frf.control_statespace(car)
+    contenders = {
+        "batched_solve": lambda: frf.batched_solve(car, f, common.road_factor(car, f)),
+        "numpy_modal": lambda: frf.numpy_modal(car, f, common.road_factor(car, f)),
+        "control": lambda: frf.control_mimo(sys, f, common.road_factor(car, f)),
+    }
+    agreement = {k: common.check_close(k, ref, fn()) for k, fn in contenders.items()}
+    t = {"randvib": best(ours, repeat),
+         "randvib_with_checks": best(lambda: ours(True), repeat)}
+    for k, fn in contenders.items():
+        t[k] = best(fn, repeat if k != "control" else max(2, repeat // 2))
+    # the floor: the two GEMMs at this CPU's GEMM rate, plus evaluating the coherence
+    # function on the grid (the one special-function evaluation the road needs)
+    L = common.road_factor(car, f)
+    rate = gemm_rate()
+    flops = floor_flops(car.n_dof, len(car.wheels), L.shape[1], len(common.RIDE_OUTPUTS), nf)
+    dy = float(np.ptp([w[2] for w in car.wheel_positions]))
+    t_coh = best(lambda: coh(f / common.SPEED, dy, road), repeat)
+    floor = flops / rate + t_coh
+    return {"nf": nf, "seconds": t, "agreement_rtol": agreement,
+            "gemm_rate_gflops": rate / 1e9, "floor_mflop": flops / 1e6,
+            "floor_coherence_s": t_coh, "floor_s": floor,
+            "frf_vs_numpy_modal": t["numpy_modal"] / t["randvib"],
+            "frf_vs_batched_solve": t["batched_solve"] / t["randvib"],
+            "frf_vs_control": t["control"] / t["randvib"],
+            "frf_floor_ratio": t["randvib"] / floor}

@@ -1,0 +1,113 @@
+"""BLAS threads in the small-matrix hot paths: one by default, the user may choose otherwise.
+
+The hot paths of randvib multiply small matrices (a 7-DOF model has 14 modal rows) by long
+ones. A multi-threaded BLAS gains little there and, on a machine whose cores are busy, loses
+a lot: threads that wait for a core stall the product (measured: a 10 000-design sweep 6.3 s
+with one OpenBLAS thread, 6.9–56 s with two on a loaded 2-core machine). Each hot path
+therefore runs inside :func:`hot_path`, which limits the BLAS libraries (threadpoolctl) to
+:func:`hot_path_threads` threads — 1 unless set otherwise by :func:`set_hot_path_threads` or
+the environment variable ``RANDVIB_HOT_PATH_THREADS`` (an integer, or ``none`` to leave the
+BLAS alone).
+
+Nesting and threads: only the outermost :func:`hot_path` of the process changes the limit and
+the last one to leave restores it (a counter under a lock), so concurrent analyses in threads
+do not undo each other's limit.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import threading
+from contextlib import contextmanager
+
+__all__ = ["hot_path", "hot_path_threads", "limited", "set_hot_path_threads"]
+
+
+def _from_environment() -> int | None:
+    text = os.environ.get("RANDVIB_HOT_PATH_THREADS", "1").strip().lower()
+    if text in ("none", "", "off"):
+        return None
+    try:
+        value = int(text)
+    except ValueError:
+        raise ValueError(f"RANDVIB_HOT_PATH_THREADS: must be a positive integer or 'none', "
+                         f"got {text!r}") from None
+    if value < 1:
+        raise ValueError(f"RANDVIB_HOT_PATH_THREADS: must be >= 1, got {value}")
+    return value
+
+
+_state = {"threads": None, "read": False, "controller": None, "depth": 0, "limit": None}
+_lock = threading.Lock()
+
+
+def hot_path_threads() -> int | None:
+    """The BLAS thread count of the hot paths (None: not limited)."""
+    if not _state["read"]:
+        _state["threads"], _state["read"] = _from_environment(), True
+    return _state["threads"]
+
+
+def set_hot_path_threads(threads: int | None) -> int | None:
+    """Set the BLAS thread count of randvib's small-matrix hot paths; returns the old one.
+
+    Parameters
+    ----------
+    threads : int or None
+        Threads (>= 1; default 1), or None to leave the BLAS libraries' own setting alone.
+
+    Examples
+    --------
+    >>> old = set_hot_path_threads(None)       # let BLAS use all its threads
+    >>> set_hot_path_threads(old) is None      # back to the default (1)
+    True
+    """
+    if threads is not None:
+        if isinstance(threads, bool) or not isinstance(threads, int):
+            raise TypeError(f"threads: must be an int or None, got {threads!r}")
+        if threads < 1:
+            raise ValueError(f"threads: must be >= 1, got {threads}")
+    old = hot_path_threads()
+    _state["threads"] = threads
+    return old
+
+
+def _controller():
+    if _state["controller"] is None:
+        from threadpoolctl import ThreadpoolController
+
+        _state["controller"] = ThreadpoolController()
+    return _state["controller"]
+
+
+@contextmanager
+def hot_path():
+    """Run the block with the BLAS limited to :func:`hot_path_threads` threads."""
+    threads = hot_path_threads()
+    if threads is None:
+        yield
+        return
+    with _lock:
+        if _state["depth"] == 0:
+            _state["limit"] = _controller().limit(limits=threads, user_api="blas")
+        _state["depth"] += 1
+    try:
+        yield
+    finally:
+        with _lock:
+            _state["depth"] -= 1
+            if _state["depth"] == 0 and _state["limit"] is not None:
+                _state["limit"].restore_original_limits()
+                _state["limit"] = None
+
+
+def limited(fn):
+    """Decorator: run ``fn`` inside :func:`hot_path`."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        with hot_path():
+            return fn(*args, **kwargs)
+
+    return wrapper

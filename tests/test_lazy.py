@@ -1,0 +1,54 @@
+"""Lazy package attributes (randvib._lazy): ``import randvib`` loads no heavy module, every
+public name still resolves, and functions named like their modules stay functions."""
+
+import subprocess
+import sys
+import types
+
+import pytest
+
+import randvib as rv
+
+
+def _modules_after(code: str) -> set[str]:
+    out = subprocess.run([sys.executable, "-c", code + "\nimport sys\nprint(' '.join("
+                          "sorted(sys.modules)))"], capture_output=True, text=True, check=True)
+    return set(out.stdout.split())
+
+
+def test_import_loads_no_heavy_module():
+    mods = _modules_after("import randvib")
+    for heavy in ("scipy.signal", "scipy.stats", "scipy.integrate", "control", "matplotlib",
+                  "randvib.analysis", "randvib.timedomain"):
+        assert heavy not in mods
+
+
+def test_analysis_does_not_load_the_time_domain():
+    mods = _modules_after("import randvib\nrandvib.analyze")
+    assert "randvib.analysis" in mods
+    for heavy in ("scipy.signal", "scipy.stats", "scipy.integrate", "randvib.timedomain"):
+        assert heavy not in mods
+
+
+@pytest.mark.parametrize("name", rv.__all__)
+def test_every_public_name_resolves(name):
+    assert getattr(rv, name) is not None
+    assert name in dir(rv)
+
+
+@pytest.mark.parametrize("name", rv.road.__all__)
+def test_every_road_name_resolves(name):
+    assert getattr(rv.road, name) is not None
+
+
+def test_functions_named_like_modules_stay_functions():
+    import randvib.road.iri
+    import randvib.sweep  # noqa: F401
+
+    assert isinstance(rv.sweep, types.FunctionType) and rv.sweep.__name__ == "sweep"
+    assert isinstance(rv.road.iri, types.FunctionType) and rv.road.iri.__name__ == "iri"
+
+
+def test_unknown_name_is_an_attribute_error():
+    with pytest.raises(AttributeError, match="no_such_name"):
+        _ = rv.no_such_name
