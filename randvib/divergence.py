@@ -47,15 +47,18 @@ def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarra
     scale = max(float(np.ptp(xs)), float(np.ptp(ys)), 0.1)
     f_lo = 0.01 * min(float(fn.min()) if fn.size else 1.0, speed / scale)
     f_hi = 20.0 * (float(fn.max()) if fn.size else 1.0)
-    return (np.geomspace(f_lo / 10.0, f_lo, _POINTS), np.geomspace(f_hi, 10.0 * f_hi, _POINTS))
+    # (a decade each: exp of a linear grid is geomspace without its per-call overhead)
+    decade = np.linspace(-np.log(10.0), 0.0, _POINTS)
+    return np.exp(np.log(f_lo) + decade), np.exp(np.log(10.0 * f_hi) + decade)
 
 
 def _band_slope(f: np.ndarray, G: np.ndarray) -> np.ndarray:
     """Log-log slope between the means of the first and last third of a band (..., nf)."""
     k = max(len(f) // 3, 1)
-    lo, hi = G[..., :k].mean(axis=-1), G[..., -k:].mean(axis=-1)
+    lo, hi = G[..., :k].sum(axis=-1), G[..., -k:].sum(axis=-1)        # (means: k cancels)
+    logf = np.log(f)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.log(hi / lo) / (np.log(f[-k:]).mean() - np.log(f[:k]).mean())
+        return np.log(hi / lo) / ((logf[-k:].sum() - logf[:k].sum()) / k)
 
 
 def _order(measured: np.ndarray) -> np.ndarray:

@@ -71,7 +71,7 @@ def test_damped_free_vibration_against_exact_solution():
     assert np.abs(res.u[:, 0] - exact).max() < 2e-4
 
 
-@pytest.mark.parametrize("block", [7, 1000, 262144])
+@pytest.mark.parametrize("block", [1, 7, 16, 33])
 def test_fast_path_equals_reference_loop(block, monkeypatch):
     car = rv.vehicles.full_car()
     rng = np.random.default_rng(3)
@@ -80,9 +80,9 @@ def test_fast_path_equals_reference_loop(block, monkeypatch):
     v0 = rng.normal(size=car.n_dof) * 1e-2
     nm_mod = importlib.import_module("randvib.timedomain.newmark")
 
-    orig = nm_mod.run_sections
-    monkeypatch.setattr(nm_mod, "run_sections",
-                        lambda sec, p, x0, extra=None: orig(sec, p, x0, extra, block=block))
+    orig = nm_mod.block_plan
+    monkeypatch.setattr(nm_mod, "block_plan",
+                        lambda A, B1, B0, extra=None: orig(A, B1, B0, extra, block=block))
     fast = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="filter")
     ref = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="reference")
     for name in ("u", "v", "a"):

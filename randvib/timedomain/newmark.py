@@ -18,9 +18,12 @@ Constant matrices (:func:`newmark`): because equilibrium holds at every step
 (``M a_i = p_i - C v_i - K u_i``), the scheme is a linear recurrence
 ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i`` in ``x = [u, v]`` (:func:`newmark_recurrence`).
 Two implementations are kept: a plain allocation-free loop (the reference) and a fast path
-that diagonalises ``A`` once and runs each complex pair of modes as one real second-order
-section through ``scipy.signal.lfilter`` (compiled; :mod:`randvib.timedomain.sections`),
-the states by one real GEMM, in blocks of bounded memory. They agree to round-off.
+that runs the recurrence by blocks of steps (:mod:`randvib.timedomain.blocked`, small
+models): within a block the states are exact superpositions of the block's loads and its
+starting state, so all blocks at once are three real GEMMs, and the starting states follow
+a recurrence over blocks run the same way; larger models run as real modal second-order
+sections (:mod:`randvib.timedomain.sections`), the loop if those are ill-conditioned. They
+agree to round-off.
 
 Time-varying matrices (:func:`newmark_varying`, a vehicle coupled to a structure through
 moving contact points): the step itself (:func:`newmark_step`), ``K_hat`` factorised afresh
@@ -45,6 +48,7 @@ import scipy.linalg as sla
 from .._threads import hot_path
 from .._validate import check_finite_array, check_positive, check_square_symmetric, choice
 from ..warnings import NumericalStabilityWarning, warn
+from .blocked import MAX_DOF, block_plan, run_blocked
 from .sections import modal_sections, run_sections
 
 __all__ = ["NewmarkConstants", "NewmarkResult", "equilibrium_acceleration", "newmark",
@@ -254,9 +258,9 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         Initial displacement and velocity (default zero); the initial acceleration follows
         from equilibrium.
     method : {"auto", "filter", "reference"}
-        ``"filter"``: real modal sections through ``scipy.signal.lfilter`` (fast, default
-        via ``"auto"``; the loop when the modes are nearly defective); ``"reference"``: the
-        plain step-by-step loop.
+        ``"filter"``: blocks of steps as GEMMs (up to 24 DOFs), else real modal sections
+        through ``scipy.signal.lfilter`` (fast, default via ``"auto"``); ``"reference"``:
+        the plain step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
         about a third of the time.
@@ -298,15 +302,20 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     rec = newmark_recurrence(Mm, Cm, Km, constants.dt, constants.beta, constants.gamma)
     x0 = np.concatenate([u0, v0])
     with hot_path():
-        X = None
         if method in ("auto", "filter"):
-            sec = modal_sections(rec.A, rec.B1, rec.B0)
-            if sec is not None:
-                # a = Minv (p - K u - C v): rows of the same products when asked
-                extra = (-rec.Minv @ np.hstack([Km, Cm]), rec.Minv) if accelerations else None
-                X = run_sections(sec, p, x0, extra)
-                u, v, a = X[:n].T, X[n:2 * n].T, (X[2 * n:].T if accelerations else None)
-        if X is None:
+            # a = Minv (p - K u - C v): rows of the same products when asked
+            extra = (-rec.Minv @ np.hstack([Km, Cm]), rec.Minv) if accelerations else None
+            sec = None if n <= MAX_DOF else modal_sections(rec.A, rec.B1, rec.B0)
+            if n <= MAX_DOF:
+                Y = run_blocked(block_plan(rec.A, rec.B1, rec.B0, extra), p, x0)
+            elif sec is not None:
+                Y = run_sections(sec, p, x0, extra).T
+            else:
+                Y = _loop(rec, p, x0)
+                if accelerations:
+                    Y = np.hstack([Y, Y @ extra[0].T + p @ extra[1].T])
+            u, v, a = Y[:, :n], Y[:, n:2 * n], (Y[:, 2 * n:] if accelerations else None)
+        else:
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]
             a = (p - v @ Cm.T - u @ Km.T) @ rec.Minv.T if accelerations else None
