@@ -3,6 +3,7 @@ batched numpy modal sweep over designs x frequencies; bytes kept per design."""
 
 from __future__ import annotations
 
+import gc
 import itertools
 import tracemalloc
 
@@ -61,15 +62,16 @@ def run(n_per_axis: int, repeat: int) -> dict:
 
 
 def bytes_per_design(grid, road, kw) -> float:
-    """Memory a sweep result keeps per design [bytes]: allocations still alive after a
-    second identical sweep returns (the result object; the first made the reusable work
-    arrays and caches), less 8 bytes per index and parameter value (the arrays' own)."""
+    """Memory a sweep result holds per design [bytes]: the traced allocations that go away
+    when the result is deleted (work arrays and caches a sweep keeps for the next one do
+    not count), less 8 bytes per index and parameter value (the arrays' own)."""
     rv.sweep("full_car", grid, road, common.SPEED, **kw)   # work arrays and caches made
     tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
     res = rv.sweep("full_car", grid, road, common.SPEED, **kw)
-    kept = tracemalloc.get_traced_memory()[0] - before
+    with_result = tracemalloc.get_traced_memory()[0]
+    del res
+    gc.collect()
+    held = with_result - tracemalloc.get_traced_memory()[0]
     tracemalloc.stop()
     n = int(np.prod([len(v) for v in grid.values()]))
-    del res
-    return kept / n - 8.0 * (len(kw["indices"]) + len(grid))
+    return held / n - 8.0 * (len(kw["indices"]) + len(grid))

@@ -38,7 +38,8 @@ def _from_environment() -> int | None:
     return value
 
 
-_state = {"threads": None, "read": False, "controller": None, "depth": 0, "limit": None}
+_state = {"threads": None, "read": False, "controller": None, "modules": 0, "depth": 0,
+          "limit": None}
 _lock = threading.Lock()
 
 
@@ -73,32 +74,48 @@ def set_hot_path_threads(threads: int | None) -> int | None:
     return old
 
 
-def _controller():
-    if _state["controller"] is None:
+def _blas_libraries() -> list:
+    """threadpoolctl's controllers of the loaded BLAS libraries (refreshed when modules
+    were imported since: a library loaded later, e.g. scipy's own OpenBLAS, is found)."""
+    import sys
+
+    if _state["controller"] is None or _state["modules"] != len(sys.modules):
         from threadpoolctl import ThreadpoolController
 
-        _state["controller"] = ThreadpoolController()
+        _state["controller"] = [lib for lib in ThreadpoolController().lib_controllers
+                                if lib.user_api == "blas"]
+        _state["modules"] = len(sys.modules)
     return _state["controller"]
 
 
 @contextmanager
 def hot_path():
-    """Run the block with the BLAS limited to :func:`hot_path_threads` threads."""
+    """Run the block with the BLAS limited to :func:`hot_path_threads` threads.
+
+    Only libraries running more threads than that are changed (and restored on exit), so
+    that with a BLAS already at one thread the block costs a few microseconds."""
     threads = hot_path_threads()
     if threads is None:
         yield
         return
     with _lock:
         if _state["depth"] == 0:
-            _state["limit"] = _controller().limit(limits=threads, user_api="blas")
+            changed = []
+            for lib in _blas_libraries():
+                old = lib.num_threads
+                if old > threads:
+                    lib.set_num_threads(threads)
+                    changed.append((lib, old))
+            _state["limit"] = changed
         _state["depth"] += 1
     try:
         yield
     finally:
         with _lock:
             _state["depth"] -= 1
-            if _state["depth"] == 0 and _state["limit"] is not None:
-                _state["limit"].restore_original_limits()
+            if _state["depth"] == 0:
+                for lib, old in _state["limit"] or ():
+                    lib.set_num_threads(old)
                 _state["limit"] = None
 
 

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ._budget import check_memory
+from ._threads import limited
 from ._validate import as_frequency_grid, check_speed
 from .divergence import check_input_coverage, response_divergences
 from .road.coherence import Coherence, FullyCorrelated
@@ -137,6 +138,7 @@ def _check_analysis_memory(vehicle, nf, outputs) -> None:
                  f"an analysis of {nf} frequencies x {p} outputs")
 
 
+@limited        # one BLAS limit for the whole analysis (its hot paths nest inside)
 def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *,
             coherence: Coherence | None = None, outputs: Sequence[str] | None = None,
             check_grid: bool = True) -> Analysis:
