@@ -47,10 +47,10 @@ def test_extra_rows(car_recurrence):
     x0 = rng.normal(size=2 * car.n_dof) * 1e-3
     E, F = rng.normal(size=(3, 2 * car.n_dof)), rng.normal(size=(3, car.n_dof))
     ref = _stepped(rec.A, rec.B1, rec.B0, p, x0)
-    Y = run_blocked(block_plan(rec.A, rec.B1, rec.B0, (E, F)), p, x0)
+    x, z = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, (E, F))
     want = ref @ E.T + p @ F.T
-    np.testing.assert_allclose(Y[:, 2 * car.n_dof:], want, rtol=1e-9,
-                               atol=1e-9 * np.abs(want).max())
+    np.testing.assert_allclose(x, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+    np.testing.assert_allclose(z, want, rtol=1e-9, atol=1e-9 * np.abs(want).max())
 
 
 @pytest.mark.parametrize("A", [np.array([[0.9, 1.0], [0.0, 0.9]]),       # a Jordan block

@@ -305,16 +305,14 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         if method in ("auto", "filter"):
             # a = Minv (p - K u - C v): rows of the same products when asked
             extra = (-rec.Minv @ np.hstack([Km, Cm]), rec.Minv) if accelerations else None
-            sec = None if n <= MAX_DOF else modal_sections(rec.A, rec.B1, rec.B0)
             if n <= MAX_DOF:
-                Y = run_blocked(block_plan(rec.A, rec.B1, rec.B0, extra), p, x0)
-            elif sec is not None:
-                Y = run_sections(sec, p, x0, extra).T
+                out = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
+                x, a = out if accelerations else (out, None)
             else:
-                Y = _loop(rec, p, x0)
-                if accelerations:
-                    Y = np.hstack([Y, Y @ extra[0].T + p @ extra[1].T])
-            u, v, a = Y[:, :n], Y[:, n:2 * n], (Y[:, 2 * n:] if accelerations else None)
+                sec = modal_sections(rec.A, rec.B1, rec.B0)
+                x = run_sections(sec, p, x0).T if sec is not None else _loop(rec, p, x0)
+                a = x @ extra[0].T + p @ extra[1].T if accelerations else None
+            u, v = x[:, :n], x[:, n:]
         else:
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]
