@@ -30,20 +30,44 @@ def crossing_bench() -> dict:
 # ---------------------------------------------------------------------------- pavement
 
 def pavement_bench(nf_beam: int, nf_plate: int) -> dict:
+    """Follow-up FRFs of a beam and a plate on a foundation, the beam's scaling with the
+    number of frequencies (nf and 2 nf)."""
     beam = rv.pavement.BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
     x = np.linspace(-10, 10, 64)
-    fb = np.linspace(0.0, 60.0, nf_beam)
-    t_beam = best(lambda: rv.pavement.follow_up_frf(beam, x, fb, 20.0, n_kappa=4096,
-                                                    check=False), 2)
+    t_beam = []
+    for nf in (nf_beam, 2 * nf_beam):
+        fb = np.linspace(0.0, 60.0, nf)
+        t_beam.append(best(lambda fb=fb: rv.pavement.follow_up_frf(
+            beam, x, fb, 20.0, n_kappa=4096, check=False), 2))
     plate = rv.pavement.PlateOnFoundation(E=30e9, h=0.25, m=600.0, k=8e7, c=2e5)
     fp = np.linspace(0.0, 60.0, nf_plate)
     t_plate = best(lambda: rv.pavement.follow_up_frf(plate, x[::4], fp, 20.0, n_kappa=512,
                                                      check=False), 1)
-    return {"beam_followup_s": t_beam, "beam_grid": f"4096 wavenumbers x {nf_beam} f",
+    return {"beam_followup_s": t_beam[0], "beam_grid": f"4096 wavenumbers x {nf_beam} f",
+            "beam_exponent_vs_nf": _exponent([nf_beam, 2 * nf_beam], t_beam),
             "plate_followup_s": t_plate, "plate_grid": f"512 x 512 wavenumbers x {nf_plate} f"}
 
 
-# ---------------------------------------------------------------------------- scaling
+def layered_bench(nf: int) -> dict:
+    """The strain spectrum under a layered pavement (benchmarks/layered.py) at nf and 2 nf
+    force frequencies (the first size best of two: it warms the wavenumber tables up)."""
+    import layered
+
+    out = {}
+    for k in (nf, 2 * nf):
+        spec, car = layered.force_spectrum(nf=k)
+        pav = rv.pavement.presets.three_layer_asphalt()
+        x = np.linspace(-4.5, 5.5, 64)
+        offsets = np.array([(w.x, w.y) for w in car.wheels])
+        P0 = np.array([car.static_loads[w] for w in car.wheel_names])
+        out[k] = best(lambda spec=spec, pav=pav, x=x, offsets=offsets, P0=P0, car=car:
+                      rv.pavement.moving_response(pav, spec, x, speed=20.0,
+                                                  y=car.wheels[0].y, static_loads=P0,
+                                                  offsets=offsets, quantity="strain_x",
+                                                  layer="AC"), 2 if k == nf else 1)
+    return {"layered_s": out[nf], "layered_nf": nf,
+            "layered_exponent_vs_nf": _exponent(list(out), list(out.values()))}
+
 
 def multi_axle(n_axles: int) -> rv.vehicle.VehicleModel:
     asm = rv.vehicle.Assembly(f"{n_axles}-axle")

@@ -55,13 +55,14 @@ def _measure(q: bool) -> dict:
     if not q:
         r["crossing"] = bench_misc.crossing_bench()
         r["pavement"] = bench_misc.pavement_bench(1024, 128)
+        r["layered"] = bench_misc.layered_bench(128)
         r["scaling"] = bench_misc.scaling_bench(False)
     return r
 
 
 def _flat(r: dict, loaded: bool, load: dict, blas: dict, quick: bool) -> dict:
     f, s, n, st = r["frf"], r["sweep"], r["newmark"], r["startup"]
-    return {
+    flat = {
         "frf_vs_numpy_modal": f["frf_vs_numpy_modal"],
         "frf_vs_batched_solve": f["frf_vs_batched_solve"],
         "frf_vs_control": f["frf_vs_control"],
@@ -87,6 +88,13 @@ def _flat(r: dict, loaded: bool, load: dict, blas: dict, quick: bool) -> dict:
         "slycot": _has("slycot"),
         "quick": quick,
     }
+    if "pavement" in r:
+        flat.update({k: r["pavement"][k] for k in ("beam_followup_s", "beam_exponent_vs_nf",
+                                                   "plate_followup_s")})
+        flat.update({k: r["layered"][k] for k in ("layered_s", "layered_exponent_vs_nf")})
+        flat["scaling"] = {k: v["exponent"] for k, v in r["scaling"].items()}
+        flat["crossing_vs_loop"] = r["crossing"]["crossing_vs_loop"]
+    return flat
 
 
 def _has(module: str) -> bool:
