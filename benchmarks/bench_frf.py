@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 from baselines import common, frf
-from timing import best, gemm_rate
+from timing import best, best_interleaved, gemm_rate
 
 import randvib as rv
 from randvib.ride import RideIndices
@@ -39,10 +39,8 @@ def run(nf: int, repeat: int) -> dict:
         "control": lambda: frf.control_mimo(sys, f, common.road_factor(car, f)),
     }
     agreement = {k: common.check_close(k, ref, fn()) for k, fn in contenders.items()}
-    t = {"randvib": best(ours, repeat),
-         "randvib_with_checks": best(lambda: ours(True), repeat)}
-    for k, fn in contenders.items():
-        t[k] = best(fn, repeat if k != "control" else max(2, repeat // 2))
+    t = best_interleaved({"randvib": ours, "randvib_with_checks": lambda: ours(True),
+                          **contenders}, repeat)
     # the floor: the two GEMMs at this CPU's GEMM rate, plus evaluating the coherence
     # function on the grid (the one special-function evaluation the road needs)
     L = common.road_factor(car, f)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 from baselines import newmark as nb
-from timing import best
+from timing import best, best_interleaved
 
 import randvib as rv
 
@@ -40,12 +40,13 @@ def run(steps: int, dlsim_steps: int, repeat: int) -> dict:
     pd = p[:dlsim_steps]
     agreement["dlsim"] = _agree("dlsim", (res.u[:dlsim_steps], res.v[:dlsim_steps],
                                           res.a[:dlsim_steps]), nb.dlsim_newmark(system, M, pd))
-    t = {"randvib": best(lambda: rv.timedomain.newmark(M, C, K, p, DT), repeat),
-         "randvib_no_accelerations": best(lambda: rv.timedomain.newmark(
-             M, C, K, p, DT, accelerations=False), repeat),
-         "numba": best(lambda: nb.numba_newmark(M, C, K, p, DT), repeat),
-         "dlsim_extrapolated": best(lambda: nb.dlsim_newmark(system, M, pd), 1)
-         * steps / dlsim_steps}
+    t = best_interleaved({
+        "randvib": lambda: rv.timedomain.newmark(M, C, K, p, DT),
+        "randvib_no_accelerations": lambda: rv.timedomain.newmark(M, C, K, p, DT,
+                                                                  accelerations=False),
+        "numba": lambda: nb.numba_newmark(M, C, K, p, DT)}, repeat)
+    t["dlsim_extrapolated"] = best(lambda: nb.dlsim_newmark(system, M, pd), 1) * steps \
+        / dlsim_steps
     return {"steps": steps, "dt": DT, "seconds": t, "agreement_rtol": agreement,
             "newmark_vs_numba": t["numba"] / t["randvib"],
             "newmark_vs_numba_no_accelerations": t["numba"] / t["randvib_no_accelerations"],

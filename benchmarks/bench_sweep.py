@@ -9,7 +9,7 @@ import tracemalloc
 
 import numpy as np
 from baselines import common, sweep
-from timing import best
+from timing import best_interleaved
 
 import randvib as rv
 
@@ -51,9 +51,11 @@ def run(n_per_axis: int, repeat: int) -> dict:
     designs = np.array(list(itertools.product(*grid.values())))
     L = common.road_factor(rv.vehicles.full_car(), f)
     agreement = _compare(res, sweep.numpy_batched_sweep(names, designs, f, L))
-    t_ours = best(lambda: rv.sweep("full_car", grid, road, common.SPEED, **kw), repeat)
-    t_np = best(lambda: sweep.numpy_batched_sweep(
-        names, designs, f, common.road_factor(rv.vehicles.full_car(), f)), repeat)
+    t = best_interleaved({
+        "randvib": lambda: rv.sweep("full_car", grid, road, common.SPEED, **kw),
+        "numpy_batched": lambda: sweep.numpy_batched_sweep(
+            names, designs, f, common.road_factor(rv.vehicles.full_car(), f))}, repeat)
+    t_ours, t_np = t["randvib"], t["numpy_batched"]
     n = len(designs)
     return {"designs": n, "t_randvib": t_ours, "t_numpy_batched": t_np,
             "agreement_rtol": agreement, "sweep_designs_per_s": n / t_ours,

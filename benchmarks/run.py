@@ -6,8 +6,9 @@
     python benchmarks/run.py --loaded         # with the other core kept busy by our process
     python benchmarks/run.py --json --out X   # also write the JSON to file X (for the README)
 
-Every figure is the best of several repeats; every baseline is first checked equal to
-randvib to rtol 1e-9 (``baselines/``). The BLAS is limited to one thread for the whole run
+Every figure is the best of several repeats, the contenders of a ratio timed in turn
+(round-robin, so that a burst of load hits all alike); every baseline is first checked
+equal to randvib to rtol 1e-9 (``baselines/``). The BLAS is limited to one thread for the whole run
 (set before numpy loads) unless ``--blas-threads`` says otherwise. Targets (issue 17):
 frf_vs_numpy_modal >= 2, frf_floor_ratio <= 2, sweep_vs_numpy_batched >= 3,
 newmark_vs_numba >= 1.5, import_ratio <= 1.5, report_s < 5.
@@ -46,10 +47,10 @@ def _measure(q: bool) -> dict:
     import bench_startup
     import bench_sweep
 
-    r = {"frf": bench_frf.run(4096, 7 if q else 15),
-         "sweep": bench_sweep.run(6 if q else 10, 2 if q else 3),
+    r = {"frf": bench_frf.run(4096, 25 if q else 50),
+         "sweep": bench_sweep.run(6 if q else 10, 3),
          "newmark": bench_newmark.run(200_000 if q else 1_000_000, 20_000 if q else 50_000,
-                                      5 if q else 7),
+                                      9 if q else 7),
          "startup": bench_startup.import_times(5 if q else 9),
          "report_s": bench_startup.report_time(1 if q else 3)}
     if not q:

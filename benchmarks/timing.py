@@ -20,6 +20,19 @@ def best(fn, repeat: int) -> float:
     return min(times)
 
 
+def best_interleaved(fns: dict, repeat: int) -> dict:
+    """The smallest wall time [s] of each of ``fns`` (name -> callable) over ``repeat``
+    rounds, one call of each per round: a burst of load on a shared machine then hits
+    every contender alike, and a ratio of minima compares like with like."""
+    times = {k: float("inf") for k in fns}
+    for _ in range(max(1, repeat)):
+        for k, fn in fns.items():
+            t = time.perf_counter()
+            fn()
+            times[k] = min(times[k], time.perf_counter() - t)
+    return times
+
+
 def load_average() -> list[float]:
     """The 1, 5 and 15 minute load averages (empty where the OS has none)."""
     try:
