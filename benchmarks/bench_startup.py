@@ -4,6 +4,7 @@ interpreters, and ``randvib report`` on the default spec."""
 from __future__ import annotations
 
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -35,17 +36,19 @@ def import_times(repeat: int) -> dict:
             "import_analyze_ratio": best["randvib_analyze"] / best["numpy_scipy"]}
 
 
-def report_time(repeat: int) -> float:
-    """Wall time [s] of ``randvib report`` on the default spec (a whole process), best of
-    ``repeat``."""
-    spec = "[vehicle]\nmodel = 'full_car'\n[road]\nclasses = ['C']\n"
-    best = float("inf")
+def report_time(repeat: int) -> dict:
+    """Wall time and CPU time (user + system) [s] of ``randvib report`` on the default spec
+    (no spec argument; a whole process), best of ``repeat``: on a shared machine the CPU time
+    is what the report costs, the wall time what it took."""
+    best = {"wall": float("inf"), "cpu": float("inf")}
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "spec.toml"
-        path.write_text(spec)
         for k in range(repeat):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "randvib.cli", "report", str(path), "-o",
+            subprocess.run([sys.executable, "-m", "randvib.cli", "report", "-o",
                             str(Path(tmp) / f"out{k}")], capture_output=True, check=True)
-            best = min(best, time.perf_counter() - t)
+            wall = time.perf_counter() - t
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+            best = {"wall": min(best["wall"], wall), "cpu": min(best["cpu"], cpu)}
     return best

@@ -42,20 +42,49 @@ ROWS = [
     ("import_ratio", "`import randvib`, fresh interpreter", "`import numpy, scipy.linalg, "
      "scipy.special`", "<= 1.5", "{:.2f}"),
     ("import_analyze_ratio", "`import randvib; randvib.analyze`", "the same", "", "{:.2f}"),
-    ("report_s", "`randvib report` on the default spec (whole process)", "", "< 5 s",
-     "{:.1f} s"),
+    ("report_s", "`randvib report` on the default spec (whole process), wall time", "",
+     "< 5 s", "{:.1f} s"),
+    ("report_cpu_s", "the same, CPU time (user + system)", "", "", "{:.1f} s"),
+]
+
+
+HOW = [
+    "How the fast paths get there, each tested against its reference path to rtol 1e-9:",
+    "",
+    "* **Real modal form** (`randvib/vehicle/realmodal.py`): eigenvectors paired into real "
+    "2x2 blocks, so the response to the low-rank road factor `G_in = L L^H` is two "
+    "real-times-complex GEMMs over all frequencies, without forming H.",
+    "* **Batched sweeps** (`randvib/batched.py`): parameters entering the matrices affinely "
+    "are evaluated in chunks of designs along a leading axis.",
+    "* **Newmark** (`randvib/timedomain/blocked.py`): the recurrence by blocks of 8 steps, "
+    "exact superposition of each block's loads and starting state as one real GEMM for the "
+    "whole record; the starting states by the same method on an 8 times shorter recurrence "
+    "(no eigen-decomposition). Models over 24 DOFs run as real modal second-order sections "
+    "(`scipy.signal.lfilter`, `randvib/timedomain/sections.py`). `accelerations=False` "
+    "skips the accelerations.",
+    "* **BLAS threads**: small-matrix hot paths run with one BLAS thread (threadpoolctl); "
+    "`rv.set_hot_path_threads(None)` or `RANDVIB_HOT_PATH_THREADS=none` leaves the BLAS "
+    "alone.",
+    "* **Start-up**: `randvib` and `randvib.road` import lazily (PEP 562), so an analysis "
+    "never imports `scipy.signal`, `scipy.stats` or `scipy.integrate`.",
 ]
 
 
 def _threads(summary: dict) -> str:
     libs = summary.get("blas", {}).get("libraries", [])
-    return ", ".join(f"{d.get('internal_api')} {d.get('num_threads')} thread(s)" for d in libs) \
-        or "unknown"
+    if not libs:
+        return "unknown"
+    apis = sorted({str(d.get("internal_api")) for d in libs})
+    threads = sorted({int(d.get("num_threads") or 0) for d in libs})
+    return (f"{len(libs)} {'/'.join(apis)} librar{'y' if len(libs) == 1 else 'ies'} at "
+            f"{'/'.join(map(str, threads))} thread(s)")
 
 
 def _describe(name: str, s: dict) -> str:
     load = s.get("load_average", {})
-    return (f"*{name}*: {'quick' if s.get('quick') else 'full'} run, load average (1 min) "
+    return (f"*{name}*: {'quick' if s.get('quick') else 'full'} run on the shared 2-core "
+            f"machine{' with our own busy process on the other core' if s.get('loaded') else ''}"
+            f", load average (1 min) "
             f"{load.get('before', ['?'])[0]} before and {load.get('end', ['?'])[0]} after, "
             f"BLAS {_threads(s)}, slycot {'installed' if s.get('slycot') else 'absent'}, "
             f"GEMM rate {s.get('gemm_gflops', float('nan')):.0f} GFLOP/s, floor "
@@ -83,10 +112,8 @@ def section(runs: dict[str, dict]) -> str:
         lines.append(f"| {what} | {base} | " + " | ".join(cells) + f" | {target} |")
     lines.append("")
     lines += [f"- {_describe(n, runs[n])}." for n in names]
-    lines += ["", "Small-matrix hot paths run with one BLAS thread (threadpoolctl; "
-              "`rv.set_hot_path_threads(None)` or `RANDVIB_HOT_PATH_THREADS=none` leaves the "
-              "BLAS alone). Where a target is missed the table says so: the baselines are "
-              "not weakened to meet it.", ""]
+    lines += ["", "Where a target is missed the table says so: the baselines are not weakened "
+              "to meet it.", "", *HOW, ""]
     return "\n".join(lines) + "\n"
 
 

@@ -25,7 +25,7 @@ import numpy as np
 
 __all__ = ["MAX_DOF", "BlockPlan", "block_plan", "run_blocked"]
 
-BLOCK = 16         # steps per block: GEMM work ~ b per step, the block recurrence ~ 1/b
+BLOCK = 8          # steps per block: GEMM work ~ b per step, the block recurrence ~ 1/b
 #: Largest model (DOFs) run by blocks; larger ones are run as modal sections.
 MAX_DOF = 24
 
