@@ -28,6 +28,7 @@ __all__ = ["MAX_DOF", "BlockPlan", "block_plan", "run_blocked"]
 BLOCK = 8          # steps per block: GEMM work ~ b per step, the block recurrence ~ 1/b
 #: Largest model (DOFs) run by blocks; larger ones are run as modal sections.
 MAX_DOF = 24
+_CHUNK = 4096      # steps per chunk of the extra rows
 
 
 class BlockPlan:
@@ -107,6 +108,11 @@ def run_blocked(plan: BlockPlan, p: np.ndarray, x0: np.ndarray, extra=None):
     if extra is None:
         return x
     E, F = extra
-    z = x @ E.T
-    z += p @ F.T
+    z = np.empty((nt, E.shape[0]))
+    Et, Ft = np.ascontiguousarray(E.T), np.ascontiguousarray(F.T)
+    tmp = np.empty((min(nt, _CHUNK), E.shape[0]))
+    for s in range(0, nt, _CHUNK):           # in cache-sized chunks: no series-long temporary
+        e = min(s + _CHUNK, nt)
+        np.matmul(x[s:e], Et, out=z[s:e])
+        z[s:e] += np.matmul(p[s:e], Ft, out=tmp[:e - s])
     return x, z
