@@ -47,7 +47,7 @@ def _measure(q: bool) -> dict:
     import bench_startup
     import bench_sweep
 
-    r = {"frf": bench_frf.run(4096, 25 if q else 50),
+    r = {"frf": bench_frf.run(4096, 60 if q else 100),
          "sweep": bench_sweep.run(6 if q else 10, 3),
          "newmark": bench_newmark.run(200_000 if q else 1_000_000, 20_000 if q else 50_000,
                                       9 if q else 7),
