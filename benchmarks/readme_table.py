@@ -113,7 +113,10 @@ def section(runs: dict[str, dict]) -> str:
     lines.append("")
     lines += [f"- {_describe(n, runs[n])}." for n in names]
     lines += ["", "Where a target is missed the table says so: the baselines are not weakened "
-              "to meet it.", "", *HOW, ""]
+              "to meet it. With a load average above the core count (other processes "
+              "running), ratios of compiled loops against BLAS-bound code move by tens of "
+              "percent between runs even timed round-robin; rerun on a quiet machine before "
+              "reading a ratio to two digits.", "", *HOW, ""]
     return "\n".join(lines) + "\n"
 
 
