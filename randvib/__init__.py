@@ -15,6 +15,7 @@ from ._version import __version__ as __version__
 
 #: Public name -> (module, attribute or None for the module itself).
 _LAZY = {
+    "active": ("active", None),
     "fatigue": ("fatigue", None),
     "pavement": ("pavement", None),
     "periodic": ("periodic", None),

@@ -141,13 +141,14 @@ def _check_analysis_memory(vehicle, nf, outputs) -> None:
 @limited        # one BLAS limit for the whole analysis (its hot paths nest inside)
 def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *,
             coherence: Coherence | None = None, outputs: Sequence[str] | None = None,
-            check_grid: bool = True) -> Analysis:
+            check_grid: bool = True, linearize: str | None = None, **linearization) -> Analysis:
     """Response spectra of ``vehicle`` driven at ``speed`` over ``road``.
 
     Parameters
     ----------
-    vehicle : VehicleModel
-        A library or assembled model.
+    vehicle : VehicleModel or ClosedLoop
+        A library or assembled model, or an active suspension
+        (:class:`randvib.active.ClosedLoop`).
     road : RoadPSD
         Road PSD ``Gd(n)`` (one-sided per cycle/m), e.g. ``rv.road.ISO8608("C")``.
     speed : float
@@ -162,6 +163,12 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     check_grid : bool
         Warn (:class:`~randvib.warnings.GridResolutionWarning`) if the grid under-resolves a
         mode.
+    linearize : {None, "statistical"}
+        For a vehicle with nonlinear elements (:class:`randvib.nonlinear.NonlinearVehicle`):
+        ``"statistical"`` runs :func:`randvib.nonlinear.linearize` (Gaussian-closure
+        equivalent gains iterated to a fixed point) and returns its ``LinearizedAnalysis``.
+    **linearization
+        ``tol``, ``max_iter``, ``relaxation`` for :func:`randvib.nonlinear.linearize`.
 
     Examples
     --------
@@ -173,6 +180,21 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     >>> round(res.rms("tire.W.force"))         # N
     14097
     """
+    if linearize not in (None, "statistical"):
+        raise ValueError(f"linearize: must be None or 'statistical', got {linearize!r}")
+    if linearization and linearize is None:
+        raise TypeError(f"analyze: {sorted(linearization)} only apply with "
+                        "linearize='statistical'")
+    if getattr(vehicle, "is_nonlinear", False):
+        if linearize is None:
+            raise ValueError(f"vehicle: {vehicle!r} has nonlinear elements; pass "
+                             "linearize='statistical' (or drop the elements)")
+        return vehicle.linearize(road, speed, f, coherence=coherence, outputs=outputs,
+                                 check_grid=check_grid, **linearization)
+    if not isinstance(vehicle, VehicleModel) and hasattr(vehicle, "plant"):
+        # a closed loop (randvib.active.ClosedLoop) runs the same pipeline on its own FRF
+        return vehicle.analyze(road, speed, f, coherence=coherence, outputs=outputs,
+                               check_grid=check_grid)
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
     if not isinstance(road, RoadPSD):

@@ -77,13 +77,19 @@ _LAZY = {
     "WheelInputs": ("wheels", "WheelInputs"),
     "profile_inputs": ("wheels", "profile_inputs"),
     "wheel_inputs": ("wheels", "wheel_inputs"),
+    "DEFAULT_THRESHOLD": ("profile_analysis", "DEFAULT_THRESHOLD"),
+    "MIN_SECTION": ("profile_analysis", "MIN_SECTION"),
+    "ProfileAnalysis": ("profile_analysis", "ProfileAnalysis"),
+    "analyse_profile": ("profile_analysis", "analyse_profile"),
 }
 
 
 __all__ = [
+    "DEFAULT_THRESHOLD",
     "GBT7031",
     "ISO8608",
     "ISO_CLASS_MEANS",
+    "MIN_SECTION",
     "SHAPES",
     "BandLimitedPowerLaw",
     "Coherence",
@@ -106,6 +112,7 @@ __all__ = [
     "PiecewisePowerLaw",
     "PowerLaw",
     "Profile",
+    "ProfileAnalysis",
     "RationalCoherence",
     "RideNumber",
     "RoadPSD",
@@ -119,6 +126,7 @@ __all__ = [
     "Uncorrelated",
     "WheelInputs",
     "WheelPosition",
+    "analyse_profile",
     "butterworth_gain",
     "estimate_iso_class",
     "excitation",

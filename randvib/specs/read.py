@@ -5,6 +5,7 @@ from __future__ import annotations
 import inspect
 import tomllib
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from ..road import psd as psd_models
 from ..vehicle.library import MODELS
@@ -44,10 +45,18 @@ class SpecData:
     source: str = "<spec>"
     text: str = ""
     raw: dict = field(default_factory=dict)
+    validity: dict = field(default_factory=dict)
+    comfort: dict = field(default_factory=dict)
+    fatigue: dict | None = None
 
 
-def read_spec_data(text: str | dict, source: str = "<spec>") -> SpecData:
-    """Check a spec given as TOML text (or a parsed dict) and return it as plain data."""
+def read_spec_data(text: str | dict, source: str = "<spec>", *,
+                   base_dir: str | Path | None = None) -> SpecData:
+    """Check a spec given as TOML text (or a parsed dict) and return it as plain data.
+
+    ``base_dir`` is the folder that relative file names in the spec (a measured road's
+    ``file``) are taken from: the spec file's folder (default: the working directory).
+    """
     if isinstance(text, dict):
         raw, text_str = text, ""
     else:
@@ -64,12 +73,16 @@ def read_spec_data(text: str | dict, source: str = "<spec>") -> SpecData:
             err(key, f"missing: a [{key}] table is required")
     title = string(raw.get("title", "randvib report"), "title", err)
     vehicle = _vehicle_data(table_of(raw["vehicle"], "vehicle", err), err)
-    road = _road_data(table_of(raw["road"], "road", err), err)
+    road = _road_data(table_of(raw["road"], "road", err), err, base_dir)
     analysis = _analysis_data(table_of(raw.get("analysis", {}), "analysis", err), err)
     td = _timedomain_data(raw.get("timedomain"), road, err)
     pav = _pavement_data(raw.get("pavement"), err)
     sw = _sweep_data(raw.get("sweep"), vehicle, road, err)
-    return SpecData(title, vehicle, road, analysis, td, pav, sw, source, text_str, raw)
+    validity = _validity_data(table_of(raw.get("validity", {}), "validity", err), err)
+    comfort = _comfort_data(table_of(raw.get("comfort", {}), "comfort", err), err)
+    fatigue = _fatigue_data(raw.get("fatigue"), err)
+    return SpecData(title, vehicle, road, analysis, td, pav, sw, source, text_str, raw,
+                    validity, comfort, fatigue)
 
 
 def _vehicle_data(table: dict, err: Reporter) -> dict:
@@ -148,8 +161,10 @@ def _library_params(model: str, params: dict, prefix: str, err: Reporter, *,
     return out
 
 
-def _road_data(table: dict, err: Reporter) -> dict:
+def _road_data(table: dict, err: Reporter, base_dir=None) -> dict:
     model = string(table.get("model", "ISO8608"), "road.model", err, choices=ROAD_MODELS)
+    if model == "measured":
+        return _measured_road_data(table, err, base_dir)
     keys = SCHEMA[f"road.{'ISO8608' if model == 'GBT7031' else model}"]
     known_keys(table, {*SCHEMA["road"], *keys}, "road.", err, context=f"{model} roads")
     out: dict = {"model": model}
@@ -183,6 +198,101 @@ def _road_data(table: dict, err: Reporter) -> dict:
                     for k in ("Gd0", "n00")})
     out["coherence"] = _coherence_data(table.get("coherence", "fully-correlated"), err)
     return out
+
+
+def _measured_road_data(table: dict, err: Reporter, base_dir) -> dict:
+    keys = SCHEMA["road.measured"]
+    known_keys(table, {*SCHEMA["road"], *keys}, "road.", err, context="measured roads")
+    if "file" not in table:
+        err("road.file", "missing: name the measured profile (CSV or ERD)")
+    name = string(table["file"], "road.file", err)
+    if not name.strip():
+        err("road.file", "must name a file, got ''")
+    path = Path(name).expanduser()
+    if not path.is_absolute():
+        path = Path(base_dir or ".") / path
+    fmt = string(table.get("format", "erd" if path.suffix.lower() == ".erd" else "csv"),
+                 "road.format", err, choices=("csv", "erd"))
+    out: dict = {"model": "measured", "file": str(path.resolve()), "format": fmt,
+                 "track": integer(table.get("track", 0), "road.track", err)}
+    for k in ("units", "distance_units"):
+        if k in table:
+            out[k] = string(table[k], f"road.{k}", err)
+    if "distance_units" in out and fmt == "erd":
+        err("road.distance_units", "only for CSV files (an ERD file states XUNITS)")
+    if "nperseg" in table:
+        out["nperseg"] = integer(table["nperseg"], "road.nperseg", err, minimum=16)
+    out.update({k: number(table[k], f"road.{k}", err, positive=True)
+                for k in ("n_min", "n_max") if k in table})
+    if "n_min" in out and "n_max" in out and out["n_min"] >= out["n_max"]:
+        err("road.n_max", f"must be > n_min={out['n_min']}, got {out['n_max']}")
+    out["coherence"] = _coherence_data(table.get("coherence", "fully-correlated"), err)
+    return out
+
+
+def _validity_data(table: dict, err: Reporter) -> dict:
+    schema = SCHEMA["validity"]
+    known_keys(table, schema, "validity.", err)
+    out = {}
+    for k, key in schema.items():
+        if k not in table and key.default is None:
+            continue
+        v = number(table.get(k, key.default), f"validity.{k}", err, positive=True)
+        if key.type.startswith("number in (0, 1)") and v >= 1.0:
+            err(f"validity.{k}", f"must be a probability below 1, got {show(table[k])}")
+        out[k] = v
+    return out
+
+
+def _comfort_data(table: dict, err: Reporter) -> dict:
+    known_keys(table, SCHEMA["comfort"], "comfort.", err)
+    hours = number(table.get("exposure_h", 8.0), "comfort.exposure_h", err, positive=True)
+    if hours > 24.0:
+        err("comfort.exposure_h", f"a daily exposure is at most 24 h, got {show(hours)}")
+    return {"exposure_h": hours}
+
+
+_FATIGUE_METHODS = ("narrowband", "wirsching_light", "dirlik", "tovo_benasciutti",
+                    "zhao_baker")
+
+
+def _fatigue_data(table, err: Reporter) -> dict | None:
+    if table is None:
+        return None
+    table = table_of(table, "fatigue", err)
+    known_keys(table, SCHEMA["fatigue"], "fatigue.", err)
+    method = string(table.get("method", "dirlik"), "fatigue.method", err,
+                    choices=_FATIGUE_METHODS)
+    parts = table.get("parts")
+    if not isinstance(parts, list) or not parts:
+        err("fatigue.parts", "give at least one [[fatigue.parts]] table (name, output, scale, "
+                             "stress)")
+    keys = SCHEMA["fatigue.parts"]
+    out = []
+    for i, part in enumerate(parts):
+        where = f"fatigue.parts[{i}]."
+        part = table_of(part, where[:-1], err)
+        known_keys(part, keys, where, err)
+        entry = {}
+        for k in ("name", "output"):
+            if k not in part:
+                err(f"{where}{k}", "missing")
+            entry[k] = string(part[k], f"{where}{k}", err)
+        for k in ("scale", "stress"):
+            if k not in part:
+                err(f"{where}{k}", "missing")
+        for k, key in keys.items():
+            if key.type == "number > 0" and (k in part or key.default is not None):
+                entry[k] = number(part.get(k, key.default), f"{where}{k}", err, positive=True)
+        rng = part.get("range", False)
+        if not isinstance(rng, bool):
+            err(f"{where}range", f"must be true or false, got {show(rng)}")
+        entry["range"] = rng
+        if ("knee_cycles" in entry) != ("k2" in entry):
+            err(f"{where}k2", "knee_cycles and k2 go together")
+        out.append(entry)
+    unique([p["name"] for p in out], "fatigue.parts.name", err)
+    return {"method": method, "parts": out}
 
 
 def _coherence_data(value, err: Reporter) -> dict:
@@ -269,6 +379,8 @@ def _road_labels(road: dict) -> list[str]:
         return [f"class {c}" for c in road["classes"]]
     if road["model"] == "KimKawatani":
         return [f"alpha {a:g}" for a in road["alpha"]]
+    if road["model"] == "measured":
+        return [f"measured {Path(road['file']).name}"]
     return ["power law" if road["model"] == "PowerLaw" else "filtered white noise"]
 
 
@@ -296,10 +408,26 @@ def _timedomain_data(table, road: dict, err: Reporter) -> dict | None:
 def _pavement_data(table, err: Reporter) -> dict | None:
     if table is None:
         return None
-    known_keys(table_of(table, "pavement", err), SCHEMA["pavement"], "pavement.", err)
+    table = table_of(table, "pavement", err)
+    kind = string(table.get("type", "beam"), "pavement.type", err, choices=("beam", "layered"))
+    own = SCHEMA[f"pavement.{kind}"]
+    known_keys(table, {**SCHEMA["pavement"], **own}, "pavement.", err,
+               context=f"type = {kind!r}")
+    out = {"type": kind}
+    for k in ("x_min", "x_max"):
+        if k in table:
+            out[k] = number(table[k], f"pavement.{k}", err)
+    if "x_min" in out and "x_max" in out and out["x_max"] <= out["x_min"]:
+        err("pavement.x_max", f"must be > x_min={out['x_min']}, got {out['x_max']}")
+    body = {k: v for k, v in table.items() if k in own}
+    out.update(_beam_data(body, err) if kind == "beam" else _layered_data(body, err))
+    return out
+
+
+def _beam_data(table: dict, err: Reporter) -> dict:
     out = {}
     for k, value in table.items():
-        kind = SCHEMA["pavement"][k].type
+        kind = SCHEMA["pavement.beam"][k].type
         out[k] = number(value, f"pavement.{k}", err, positive=kind == "number > 0",
                          nonneg=kind == "number >= 0")
     for k in ("EI", "m", "k"):
@@ -308,8 +436,29 @@ def _pavement_data(table, err: Reporter) -> dict | None:
     if out.get("c", 0.0) == 0.0:
         err("pavement.c", "must be > 0: an undamped beam's response to the fluctuating wheel "
                           "loads has free waves that no wavenumber grid resolves")
-    if "x_min" in out and "x_max" in out and out["x_max"] <= out["x_min"]:
-        err("pavement.x_max", f"must be > x_min={out['x_min']}, got {out['x_max']}")
+    return out
+
+
+def _layered_data(table: dict, err: Reporter) -> dict:
+    keys = SCHEMA["pavement.layered"]
+    out = {k: key.default for k, key in keys.items() if key.default is not None}
+    out["preset"] = string(table.get("preset", out["preset"]), "pavement.preset", err,
+                           choices=("three_layer_asphalt", "heavy_vehicle_paper_structure"))
+    if "viscoelastic" in table:
+        if not isinstance(table["viscoelastic"], bool):
+            err("pavement.viscoelastic", f"must be true or false, got "
+                                         f"{show(table['viscoelastic'])}")
+        if out["preset"] != "three_layer_asphalt":
+            err("pavement.viscoelastic", "only for preset = 'three_layer_asphalt'")
+        out["viscoelastic"] = table["viscoelastic"]
+    if "points" in table:
+        out["points"] = integer(table["points"], "pavement.points", err, minimum=5)
+    for k in ("asphalt_layer", "subgrade_layer"):
+        if k in table:
+            out[k] = string(table[k], f"pavement.{k}", err)
+    if "damage_frequency" in table:
+        out["damage_frequency"] = number(table["damage_frequency"], "pavement.damage_frequency",
+                                         err, positive=True)
     return out
 
 
