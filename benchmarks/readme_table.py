@@ -1,0 +1,143 @@
+"""Write the README's "Performance" section from benchmark JSON files.
+
+    python benchmarks/run.py --quick --out /tmp/idle.json
+    python benchmarks/run.py --quick --loaded --out /tmp/loaded.json
+    python benchmarks/readme_table.py /tmp/idle.json [/tmp/loaded.json] [--readme README.md]
+
+The section between ``## Performance`` and the next ``## `` heading is replaced; every ratio
+names its baseline, and the load average and BLAS threads of each run are stated.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: (key, what is measured, baseline, target, format)
+ROWS = [
+    ("frf_vs_numpy_modal", "FRF pipeline: 7-DOF car, 4096 f, 12 outputs, ride indices",
+     "numpy modal script (complex pole–residue, all f at once)", ">= 2", "{:.2f}x"),
+    ("frf_vs_batched_solve", "the same", "one batched `np.linalg.solve` on the (nf, n, n) stack",
+     "", "{:.2f}x"),
+    ("frf_vs_control", "the same", "python-control, one MIMO `frequency_response`", "",
+     "{:.1f}x"),
+    ("frf_floor_ratio", "the same, time / floor",
+     "floor: the real modal form's 2 GEMMs at this CPU's GEMM rate + the coherence "
+     "evaluation", "<= 2", "{:.1f}"),
+    ("sweep_designs_per_s", "sweep: full car, 4 parameters, 1024 f, 7 indices", "", "",
+     "{:,.0f}/s"),
+    ("sweep_vs_numpy_batched", "the same", "batched numpy modal over designs x frequencies",
+     ">= 3", "{:.2f}x"),
+    ("sweep_bytes_per_design", "memory kept per design by a sweep result", "", "<= 100",
+     "{:,.0f} B"),
+    ("newmark_vs_numba", "Newmark-β, 7-DOF car, u, v and a", "Numba-compiled textbook "
+     "Newmark (Chopra Table 5.4.2)", ">= 1.5", "{:.2f}x"),
+    ("newmark_vs_numba_no_accelerations", "the same, u and v only", "the same Numba loop "
+     "(which computes a anyway)", "", "{:.2f}x"),
+    ("newmark_vs_dlsim", "the same, u, v and a", "`scipy.signal.dlsim`, recurrence "
+     "precomputed", "", "{:.1f}x"),
+    ("import_ratio", "`import randvib`, fresh interpreter", "`import numpy, scipy.linalg, "
+     "scipy.special`", "<= 1.5", "{:.2f}"),
+    ("import_analyze_ratio", "`import randvib; randvib.analyze`", "the same", "", "{:.2f}"),
+    ("report_s", "`randvib report` on the default spec (whole process), wall time", "",
+     "< 5 s", "{:.1f} s"),
+    ("report_cpu_s", "the same, CPU time (user + system)", "", "", "{:.1f} s"),
+]
+
+
+HOW = [
+    "How the fast paths get there, each tested against its reference path to rtol 1e-9:",
+    "",
+    "* **Real modal form** (`randvib/vehicle/realmodal.py`): eigenvectors paired into real "
+    "2x2 blocks, so the response to the low-rank road factor `G_in = L L^H` is two "
+    "real-times-complex GEMMs over all frequencies, without forming H.",
+    "* **Batched sweeps** (`randvib/batched.py`): parameters entering the matrices affinely "
+    "are evaluated in chunks of designs along a leading axis.",
+    "* **Newmark** (`randvib/timedomain/blocked.py`): the recurrence by blocks of 8 steps, "
+    "exact superposition of each block's loads and starting state as one real GEMM for the "
+    "whole record; the starting states by the same method on an 8 times shorter recurrence "
+    "(no eigen-decomposition). Models over 24 DOFs run as real modal second-order sections "
+    "(`scipy.signal.lfilter`, `randvib/timedomain/sections.py`). `accelerations=False` "
+    "skips the accelerations.",
+    "* **BLAS threads**: small-matrix hot paths run with one BLAS thread (threadpoolctl); "
+    "`rv.set_hot_path_threads(None)` or `RANDVIB_HOT_PATH_THREADS=none` leaves the BLAS "
+    "alone.",
+    "* **Start-up**: `randvib` and `randvib.road` import lazily (PEP 562), so an analysis "
+    "never imports `scipy.signal`, `scipy.stats` or `scipy.integrate`.",
+]
+
+
+def _threads(summary: dict) -> str:
+    libs = summary.get("blas", {}).get("libraries", [])
+    if not libs:
+        return "unknown"
+    apis = sorted({str(d.get("internal_api")) for d in libs})
+    threads = sorted({int(d.get("num_threads") or 0) for d in libs})
+    return (f"{len(libs)} {'/'.join(apis)} librar{'y' if len(libs) == 1 else 'ies'} at "
+            f"{'/'.join(map(str, threads))} thread(s)")
+
+
+def _describe(name: str, s: dict) -> str:
+    load = s.get("load_average", {})
+    return (f"*{name}*: {'quick' if s.get('quick') else 'full'} run on the shared 2-core "
+            f"machine{' with our own busy process on the other core' if s.get('loaded') else ''}"
+            f", load average (1 min) "
+            f"{load.get('before', ['?'])[0]} before and {load.get('end', ['?'])[0]} after, "
+            f"BLAS {_threads(s)}, slycot {'installed' if s.get('slycot') else 'absent'}, "
+            f"GEMM rate {s.get('gemm_gflops', float('nan')):.0f} GFLOP/s, floor "
+            f"{s.get('floor_mflop', float('nan')):.1f} MFLOP = "
+            f"{s.get('frf_floor_ms', float('nan')):.2f} ms, randvib "
+            f"{s.get('frf_ms', float('nan')):.2f} ms")
+
+
+def section(runs: dict[str, dict]) -> str:
+    """The Markdown of the section for ``{"idle": summary, "loaded": summary}``."""
+    names = list(runs)
+    head = "| measure | baseline | " + " | ".join(names) + " | target |"
+    lines = ["## Performance", "",
+             "Generated by `benchmarks/readme_table.py` from the JSON of "
+             "`python benchmarks/run.py --out FILE` (add `--loaded` to keep the other core "
+             "busy with a process of the benchmark's own). Ratios are baseline time / randvib "
+             "time, taken side by side in one run, best of several repeats; every baseline "
+             "is checked equal to randvib to rtol 1e-9 before it is timed.", "",
+             head, "| --- | --- | " + " | ".join("---" for _ in names) + " | --- |"]
+    for key, what, base, target, fmt in ROWS:
+        cells = []
+        for n in names:
+            v = runs[n].get(key)
+            cells.append("–" if v is None else fmt.format(v))
+        lines.append(f"| {what} | {base} | " + " | ".join(cells) + f" | {target} |")
+    lines.append("")
+    lines += [f"- {_describe(n, runs[n])}." for n in names]
+    lines += ["", "Where a target is missed the table says so: the baselines are not weakened "
+              "to meet it. With a load average above the core count (other processes "
+              "running), ratios of compiled loops against BLAS-bound code move by tens of "
+              "percent between runs even timed round-robin; rerun on a quiet machine before "
+              "reading a ratio to two digits.", "", *HOW, ""]
+    return "\n".join(lines) + "\n"
+
+
+def replace_section(readme: str, text: str) -> str:
+    start = readme.index("## Performance")
+    end = readme.index("\n## ", start + 1) + 1
+    return readme[:start] + text + readme[end:]
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("json", nargs="+", help="JSON files of benchmarks/run.py --out")
+    ap.add_argument("--readme", default=str(ROOT / "README.md"))
+    args = ap.parse_args(argv)
+    runs = {}
+    for path in args.json:
+        summary = json.loads(Path(path).read_text())["summary"]
+        runs["loaded" if summary.get("loaded") else "idle"] = summary
+    readme = Path(args.readme)
+    readme.write_text(replace_section(readme.read_text(), section(runs)))
+
+
+if __name__ == "__main__":
+    main()
