@@ -142,11 +142,15 @@ def test_bump_stop_that_engages_often_has_its_documented_error(bump_runs, gap, m
 
 
 def test_unilateral_tire_that_never_lifts_off_is_the_linear_car():
+    """On a smooth road (ISO A: DLC 0.07, lift-off probability Phi(-14) ~ 1e-44) the
+    unilateral tire is the linear one."""
     car = rv.vehicles.quarter_car()
     w = car.wheels[0]
-    nl = NonlinearVehicle(car, {"tire.W.deflection": UnilateralTire(w.k, w.c, 100 * w.static_load)})
-    res = rv.analyze(nl, ROAD, 20.0, linearize="statistical")
-    lin = rv.analyze(car, ROAD, 20.0, f=res.f)
+    smooth = rv.road.ISO8608("A", n_min=0.011, n_max=2.83)
+    nl = NonlinearVehicle(car, {"tire.W.deflection": UnilateralTire(w.k, w.c, w.static_load)})
+    res = rv.analyze(nl, smooth, 20.0, linearize="statistical")
+    lin = rv.analyze(car, smooth, 20.0, f=res.f)
+    assert res.rms("tire.W.rel_load") < 0.08
     for label in ("body.accel", "tire.W.force", "tire.W.rel_load", "stroke.W"):
         np.testing.assert_allclose(res.psd(label), lin.psd(label), rtol=1e-10)
 
@@ -200,6 +204,42 @@ def test_options_without_linearization_are_refused():
 def test_bad_attachments_are_named(elements, linear, error, match):
     with pytest.raises(error, match=match):
         NonlinearVehicle(rv.vehicles.quarter_car(), elements, linear=linear)
+
+
+@pytest.mark.parametrize("elements,linear,error,match", [
+    ([("stroke.W", AsymmetricDamper(1, 2))], None, TypeError, "mapping"),
+    ({"stroke.W": AsymmetricDamper(1, 2)}, {"stroke.W": 5}, TypeError, "a pair"),
+    ({"stroke.W": AsymmetricDamper(1, 2)}, {"stroke.W": (np.nan, 1.0)}, ValueError, "finite"),
+    ({"stroke.W": AsymmetricDamper(1, 2)}, {"tire.W.deflection": (1.0, 1.0)}, ValueError,
+     "carry no element"),
+    ({"tire.W.deflection": UnilateralTire(1.75e6, 2000.0, 4000.0)}, None, ValueError,
+     "not the wheel's static load"),
+    ({"stroke.W": UnilateralTire(1.75e6, 2000.0, 49033.25)}, None, ValueError,
+     "tire deflection"),
+    ({"tire.W.deflection": BumpStop(0.01, 1e6)}, None, ValueError, "compression_sign=\\+1"),
+])
+def test_inconsistent_elements_are_named(elements, linear, error, match):
+    with pytest.raises(error, match=match):
+        NonlinearVehicle(rv.vehicles.quarter_car(), elements, linear=linear)
+
+
+def test_an_element_on_a_band_unlimited_tire_rate_is_refused():
+    """A damped tire on a road without n_max: the deflection's rate variance grows with the
+    grid (the c xi' term is white); the closure has no finite statistics to work with."""
+    car = rv.vehicles.quarter_car()
+    w = car.wheels[0]
+    nl = NonlinearVehicle(car, {"tire.W.deflection": UnilateralTire(w.k, w.c, w.static_load)})
+    with pytest.raises(ValueError, match="infinite on this road"):
+        linearize(nl, rv.road.ISO8608("C", n_min=0.011), 20.0, np.geomspace(0.05, 500, 3000))
+
+
+@pytest.mark.parametrize("dt,load,match", [(0.0, np.zeros((1, 3, 1)), "dt"),
+                                           (-0.1, np.zeros((1, 3, 1)), "dt"),
+                                           (0.1, np.full((1, 3, 1), np.nan), "load")])
+def test_newmark_newton_names_bad_input(dt, load, match):
+    with pytest.raises(ValueError, match=match):
+        newmark_newton(np.eye(1), np.zeros((1, 1)), np.eye(1), load, dt, np.ones((1, 1)),
+                       [CubicSpring(1.0)])
 
 
 def test_replacing_an_unknown_coefficient_asks_for_it():

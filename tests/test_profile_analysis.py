@@ -1,6 +1,7 @@
-"""analyse_profile gathers the road functions' results unchanged (each is validated in its own
-test module: test_iri, test_profile, test_measured_road); here: that it is the same numbers,
-segment by segment, and that the JSON form carries them."""
+"""analyse_profile gathers the road functions' results (each validated in its own test module:
+test_iri, test_profile, test_measured_road): it runs them on the profile's own positions (the
+irregular-sampling path), which must agree with the regular path to 1e-10 and move with the
+chainage; the JSON form carries the numbers."""
 
 import json
 
@@ -34,14 +35,14 @@ def test_the_indices_are_those_of_the_road_functions(two_tracks, segment):
     res = analyse_profile(two_tracks, segment, threshold=3.0)
     for j in range(2):
         ref = iri(h[j], dx, segment)
-        np.testing.assert_array_equal(res.iri[j].iri, ref.iri)
-        np.testing.assert_array_equal(res.iri[j].start, ref.start)
+        np.testing.assert_allclose(res.iri[j].iri, ref.iri, rtol=1e-10)
+        np.testing.assert_allclose(res.iri[j].start, ref.start, rtol=1e-12)
         scan = localized_roughness(h[j], dx, threshold=3.0)
         assert [e.start for e in res.localized[j].exceedances] == \
             [e.start for e in scan.exceedances]
-    np.testing.assert_array_equal(res.mri.iri, mri(h[0], h[1], dx, segment).iri)
-    np.testing.assert_array_equal(res.hri.iri, hri(h[0], h[1], dx, segment).iri)
-    np.testing.assert_array_equal(res.ride_number.rn, ride_number(h, dx, segment).rn)
+    np.testing.assert_allclose(res.mri.iri, mri(h[0], h[1], dx, segment).iri, rtol=1e-10)
+    np.testing.assert_allclose(res.hri.iri, hri(h[0], h[1], dx, segment).iri, rtol=1e-10)
+    np.testing.assert_allclose(res.ride_number.rn, ride_number(h, dx, segment).rn, rtol=1e-10)
     # MRI is the mean of the tracks' IRI, segment by segment
     np.testing.assert_allclose(res.mri.iri, 0.5 * (res.iri[0].iri + res.iri[1].iri),
                                rtol=1e-12)
@@ -95,3 +96,34 @@ def test_not_a_profile_is_refused():
     with pytest.raises(TypeError, match="profile"):
         analyse_profile(np.zeros(100))
     assert rv.road.DEFAULT_THRESHOLD == 2.5
+
+
+def test_positions_are_the_profile_s_own():
+    """A profile measured from chainage 1000 m: the same indices, every position shifted."""
+    prof = synthesize(ISO8608("C", n_min=0.011, n_max=2.83), 400.0, 0.05, rng=3,
+                      tracks=(0.8, -0.8), coherence=Isotropic())
+    shifted = rv.road.Profile(prof.x + 1000.0, prof.heights, track_y=prof.track_y)
+    a, b = analyse_profile(prof, 100.0, threshold=3.0), analyse_profile(shifted, 100.0,
+                                                                        threshold=3.0)
+    for sa, sb in [(a.iri[0], b.iri[0]), (a.mri, b.mri), (a.hri, b.hri)]:
+        np.testing.assert_allclose(sb.iri, sa.iri, rtol=1e-9)
+        np.testing.assert_allclose(sb.start, sa.start + 1000.0, rtol=1e-12)
+    np.testing.assert_allclose(b.ride_number.rn, a.ride_number.rn, rtol=1e-9)
+    np.testing.assert_allclose(b.ride_number.start, a.ride_number.start + 1000.0)
+    np.testing.assert_allclose([e.start for e in b.localized[0].exceedances],
+                               [e.start + 1000.0 for e in a.localized[0].exceedances])
+    np.testing.assert_allclose([s.start for s in b.sections[0]],
+                               [s.start + 1000.0 for s in a.sections[0]], rtol=1e-9)
+
+
+@pytest.mark.parametrize("kwargs,match", [(dict(section_length=-5.0), "section_length"),
+                                          (dict(section_length=float("nan")), "section_length")])
+def test_bad_section_length_is_named(two_tracks, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        analyse_profile(two_tracks, 100.0, **kwargs)
+
+
+def test_a_flat_profile_is_refused_with_a_reason():
+    flat = rv.road.Profile(np.arange(0.0, 100.0, 0.1), np.zeros(1000))
+    with pytest.raises(ValueError, match="flat profile"):
+        analyse_profile(flat, 50.0)

@@ -90,3 +90,16 @@ def test_unknown_output_is_named_at_build_time():
                       source="f.toml")
     with pytest.raises(ValueError, match="unknown output 'stroke.FL' of 'spring'"):
         build_report(spec, figures=False)
+
+
+def test_an_infinite_stress_moment_gives_infinite_damage_with_the_reason():
+    """The tire force of a damped tire on a band-unlimited w = 2 road has an infinite variance
+    (the c xi' term is white): the damage is inf, the life 0, and the row says why."""
+    text = SPEC.format(method="dirlik", k=3.0, stress=71e6, is_range="true")
+    text = text.replace("n_max = 2.83\n", "").replace('output = "stroke.W"',
+                                                       'output = "tire.W.force"')
+    report = build_report(parse_spec(text, source="f.toml"), figures=False)
+    for row in report.fatigue["rows"]:
+        assert row["damage_per_km"] == float("inf") and row["life_km"] == 0.0
+        assert "infinite" in row["reason"]
+    assert "flagged" in render_html(report)

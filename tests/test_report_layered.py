@@ -10,7 +10,7 @@ import randvib as rv
 from randvib.pavement.damage import ASPHALT_INSTITUTE_FATIGUE, ASPHALT_INSTITUTE_RUTTING
 from randvib.pavement.layered import presets
 from randvib.report import build_report, render_html
-from randvib.report.layered import LAYERED_FREQUENCIES
+from randvib.report.layered import layered_frequencies
 from randvib.specs import SpecError, parse_spec
 
 SPEC = """
@@ -37,7 +37,10 @@ def report():
 def test_strains_under_the_wheels_are_the_api_s(report):
     p = report.pavement
     car = rv.vehicles.passenger_car()
-    res = rv.analyze(car, rv.road.ISO8608("C"), 20.0, LAYERED_FREQUENCIES)
+    road = rv.road.ISO8608("C")
+    f = layered_frequencies(car, road, 20.0)
+    assert f[0] == 0.5 and f[-1] == 80.0 and f.size >= 96      # no n_max: up to 80 Hz
+    res = rv.analyze(car, road, 20.0, f)
     pav = presets.three_layer_asphalt()
     left = [w for w in car.wheels if w.y > 0]
     assert [r["wheel"] for r in p["wheels"]] == [w.name for w in left]
@@ -106,6 +109,12 @@ def test_bad_layered_keys_are_named(extra, match):
         return
     with pytest.raises(SpecError, match=match):
         parse_spec(SPEC.format(extra=extra), source="layered.toml")
+
+
+def test_x_min_beyond_the_default_x_max_is_named():
+    spec = parse_spec(SPEC.format(extra="x_min = 50.0"), source="layered.toml")
+    with pytest.raises(ValueError, match="pavement.x_min: must be below x_max"):
+        build_report(spec, figures=False)
 
 
 def test_viscoelastic_only_with_the_three_layer_preset():

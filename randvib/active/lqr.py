@@ -142,7 +142,7 @@ def lqr_design(vehicle, weights: Mapping[str, float], *, force_weight: float,
     Q, Ncross = C.T @ W @ C, C.T @ W @ D_u
     R = r * np.eye(len(acts)) + D_u.T @ W @ D_u
     Q, R = 0.5 * (Q + Q.T), 0.5 * (R + R.T)          # exactly symmetric (round-off)
-    K, _, _ = control.lqr(A, B_u, Q, R, Ncross)
+    K, _, _ = control.lqr(A, B_u, Q, R, Ncross, method="scipy")   # (slycot warns here)
     K = np.asarray(K, dtype=float)
     loop = ClosedLoop(vehicle, acts, -K, plant.state_labels, name=f"{vehicle.name} (LQR)")
     return LQRDesign(K, plant.state_labels, A, B_u, Q, R, Ncross, a, loop)

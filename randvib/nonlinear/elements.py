@@ -153,7 +153,11 @@ class PiecewiseLinearDamper(NonlinearElement):
 
     def __init__(self, slopes, knees):
         self.slopes = np.array([_nonneg(f"slopes[{i}]", s) for i, s in enumerate(slopes)])
-        self.knees = np.asarray(knees, dtype=float).ravel()
+        self.knees = np.asarray(knees, dtype=float)
+        if self.knees.ndim > 1:
+            raise ValueError(f"knees: a list of knee velocities [m/s], got shape "
+                             f"{self.knees.shape}")
+        self.knees = self.knees.ravel()
         if self.knees.size != self.slopes.size - 1:
             raise ValueError(f"knees: expected {self.slopes.size - 1} knee velocities for "
                              f"{self.slopes.size} slopes, got {self.knees.size}")
@@ -270,7 +274,7 @@ class BumpStop(NonlinearElement):
             raise ValueError(f"exponent: must be >= 1, got {exponent!r}")
         if side not in ("compression", "extension"):
             raise ValueError(f"side: must be 'compression' or 'extension', got {side!r}")
-        if compression_sign not in (-1, 1):
+        if isinstance(compression_sign, bool) or compression_sign not in (-1, 1):
             raise ValueError(f"compression_sign: must be -1 or +1, got {compression_sign!r}")
         self.side = side
         self.compression_sign = int(compression_sign)

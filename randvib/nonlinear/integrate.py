@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import check_finite_array, check_positive
 from .elements import NonlinearElement
 
 __all__ = ["NewtonNewmarkResult", "newmark_newton"]
@@ -84,8 +85,10 @@ def newmark_newton(M, C, K, load, dt: float, rows, laws: Sequence[NonlinearEleme
     >>> res.u.shape
     (1, 3, 1)
     """
-    M, C, K = (np.asarray(a, dtype=float) for a in (M, C, K))
-    load = np.asarray(load, dtype=float)
+    M, C, K = (check_finite_array(name, a, ndim=2) for name, a in (("M", M), ("C", C),
+                                                                    ("K", K)))
+    dt = check_positive("dt", dt)
+    load = check_finite_array("load", load, ndim=3)
     R, nt, n = load.shape
     rows = np.asarray(rows, dtype=float).reshape(len(laws), n)
     E = rows.shape[0]

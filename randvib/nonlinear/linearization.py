@@ -13,13 +13,14 @@ References: Caughey (1963) [caughey1963]; Roberts & Spanos (1990) [roberts1990],
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..analysis import Analysis, analyze
-from ..warnings import NumericalStabilityWarning, warn
+from ..warnings import InfiniteVarianceWarning, NumericalStabilityWarning, warn
 from .elements import Equivalent
 from .vehicle import NonlinearVehicle
 
@@ -89,16 +90,31 @@ class LinearizedAnalysis(Analysis):
         return len(self.history)
 
 
+def _rate_diverges(f: np.ndarray, G: np.ndarray) -> bool:
+    """Whether ``omega² G`` decays no faster than ``1/f`` over the grid's top decade, i.e.
+    the rate variance grows without bound as the grid is extended (band-unlimited road)."""
+    top = f >= f[-1] / 10.0
+    g = (2 * np.pi * f[top]) ** 2 * G[top]
+    if top.sum() < 4 or np.any(g <= 0):
+        return False
+    slope = np.polyfit(np.log(f[top]), np.log(g), 1)[0]
+    return bool(slope > -1.2)
+
+
 def _element_statistics(ana: Analysis, labels: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
     sp = ana.spectrum
-    var = np.array([sp.moment(lab, 0) for lab in labels])
-    var_rate = np.array([sp.moment(lab, 2) for lab in labels])
+    with warnings.catch_warnings():           # an infinite variance is refused just below
+        warnings.simplefilter("ignore", InfiniteVarianceWarning)
+        var = np.array([sp.moment(lab, 0) for lab in labels])
+        var_rate = np.array([sp.moment(lab, 2) for lab in labels])
     bad = [lab for lab, a, b in zip(labels, var, var_rate, strict=True)
            if not (np.isfinite(a) and np.isfinite(b))]
+    if ana.road.n_max is None:
+        bad += [lab for lab in labels if lab not in bad and _rate_diverges(sp.f, sp.psd(lab))]
     if bad:
-        raise ValueError(f"linearize: the variance of {bad} (or of its rate) is infinite on "
-                         "this road; band-limit the road (n_max) so that the Gaussian closure "
-                         "has finite statistics")
+        raise ValueError(f"linearize: the variance of {bad} or of its rate is infinite on "
+                         "this road (it grows with the frequency grid); band-limit the road "
+                         "(n_min/n_max) so that the Gaussian closure has finite statistics")
     return np.sqrt(var), np.sqrt(var_rate)
 
 
@@ -125,8 +141,9 @@ def linearize(vehicle: NonlinearVehicle, road, speed: float = 20.0, f=None, *,
     road, speed, f, coherence, outputs, check_grid
         As for :func:`randvib.analyze` (speed in m/s, f in Hz).
     tol : float
-        Convergence: the largest relative change of the elements' standard deviations (of the
-        coordinate and of its rate) between two iterations (default 1e-8).
+        Convergence: the largest change between two iterations of the elements' standard
+        deviations (coordinate and rate, relative) and of their means (relative to the
+        coordinate's standard deviation); default 1e-8.
     max_iter : int
         Iterations before :class:`LinearizationDidNotConverge` is raised (default 200).
     relaxation : float
@@ -177,15 +194,15 @@ def linearize(vehicle: NonlinearVehicle, road, speed: float = 20.0, f=None, *,
     kw = dict(coherence=coherence)
     for _ in range(int(max_iter)):
         model = vehicle.equivalent_model(gains)
+        # (without a given grid each model gets its own default grid: the modes move)
         ana = analyze(model, road, speed, f, outputs=list(labels), check_grid=False, **kw)
-        f = ana.f
         std, std_rate = _element_statistics(ana, labels)
         means = np.array([att.r @ mean_q for att in vehicle.attachments])
         new = [att.element.equivalent(m, s, sv) for att, m, s, sv in
                zip(vehicle.attachments, means, std, std_rate, strict=True)]
-        now = np.concatenate([std, std_rate])
-        change = np.inf if prev is None else float(np.max(
-            np.abs(now - prev) / np.maximum(np.abs(now), np.finfo(float).tiny)))
+        now = np.concatenate([std, std_rate, means])
+        scale = np.maximum(np.concatenate([std, std_rate, std]), np.finfo(float).tiny)
+        change = np.inf if prev is None else float(np.max(np.abs(now - prev) / scale))
         history.append(LinearizationStep(tuple(gains), std, std_rate, means, change))
         if change < tol:
             break
@@ -196,8 +213,8 @@ def linearize(vehicle: NonlinearVehicle, road, speed: float = 20.0, f=None, *,
                  for g, n in zip(gains, new, strict=True)]
         mean_q = _mean_step(vehicle, gains, mean_q)
     else:
-        worst = labels[int(np.argmax(np.abs(now - prev)[: len(labels)] +
-                                     np.abs(now - prev)[len(labels):]))]
+        moved = (np.abs(now - prev) / scale).reshape(3, len(labels)).max(axis=0)
+        worst = labels[int(np.argmax(moved))]
         raise LinearizationDidNotConverge(
             f"linearize: no fixed point within {max_iter} iterations (last relative change "
             f"{change:.3g} > tol {tol:g}, largest at {worst!r}); lower relaxation (now {a:g}) "

@@ -89,9 +89,16 @@ class NonlinearVehicle:
                  linear: Mapping[str, tuple[float, float]] | None = None):
         if not isinstance(vehicle, VehicleModel):
             raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
+        if not isinstance(elements, Mapping):
+            raise TypeError("elements: a mapping {output label: element} (one element per "
+                            f"coordinate), got {type(elements).__name__}")
         if not elements:
             raise ValueError("elements: give at least one {output label: element}")
         linear = dict(linear or {})
+        stray = sorted(set(linear) - set(elements))
+        if stray:
+            raise ValueError(f"linear: {stray} carry no element (linear= gives the model's own "
+                             "coefficients on the coordinates of elements)")
         self.vehicle = vehicle
         atts = []
         for label, element in elements.items():
@@ -109,9 +116,39 @@ class NonlinearVehicle:
         if np.any(o.Dv[i]) or np.any(o.Da[i]) or np.any(o.Ev[i]) or not np.any(o.Dq[i]):
             raise ValueError(f"elements: {label!r} is not a displacement coordinate (an element "
                              "acts along a stroke, a tire deflection or a displacement)")
-        k0, c0 = given if given is not None else self._linear_coefficients(label, element)
+        if given is not None:
+            try:
+                k0, c0 = (float(v) for v in given)
+            except (TypeError, ValueError):
+                raise TypeError(f"linear[{label!r}]: a pair (k0 [N/m], c0 [N s/m]), got "
+                                f"{given!r}") from None
+            if not (np.isfinite(k0) and np.isfinite(c0) and k0 >= 0 and c0 >= 0):
+                raise ValueError(f"linear[{label!r}]: k0 and c0 must be finite and >= 0, got "
+                                 f"({k0!r}, {c0!r})")
+        else:
+            k0, c0 = self._linear_coefficients(label, element)
+        self._check_tire(label, element)
         return Attachment(label, element, float(k0), float(c0), np.array(o.Dq[i]),
                           np.array(o.Ex[i]))
+
+    def _check_tire(self, label, element) -> None:
+        """A unilateral tire must carry the wheel's static load; a stop on a tire deflection
+        must say that compression is positive there."""
+        from .elements import BumpStop, UnilateralTire
+
+        if not (label.startswith("tire.") and label.endswith(".deflection")):
+            if isinstance(element, UnilateralTire):
+                raise ValueError(f"elements[{label!r}]: a UnilateralTire acts on a tire "
+                                 "deflection output (tire.<w>.deflection)")
+            return
+        wheel = self.vehicle.wheels[self.vehicle.wheel_names.index(label.split(".")[1])]
+        if isinstance(element, UnilateralTire) and \
+                abs(element.static_load - wheel.static_load) > 1e-6 * wheel.static_load:
+            raise ValueError(f"elements[{label!r}]: static_load {element.static_load:g} N is "
+                             f"not the wheel's static load {wheel.static_load:g} N")
+        if isinstance(element, BumpStop) and element.compression_sign != 1:
+            raise ValueError(f"elements[{label!r}]: tire deflections are compression "
+                             "positive: give BumpStop(..., compression_sign=+1)")
 
     def _linear_coefficients(self, label, element) -> tuple[float, float]:
         if label.startswith("tire.") and label.endswith(".deflection"):

@@ -256,6 +256,9 @@ def _pavement(spec: Spec, ref: Case) -> dict:
     xs = [w.x for w in spec.vehicle.wheels]
     lo = x_min if x_min is not None else min(xs) - 3.0
     hi = x_max if x_max is not None else max(xs) + 3.0
+    if not lo < hi:
+        raise ValueError(f"pavement.x_min: must be below x_max = {hi:g} m (x_max defaults to 3 m "
+                         f"ahead of the first axle), got {lo:g} m")
     x = np.linspace(lo, hi, 61)
     f = np.geomspace(0.2, 60.0, 500)
     with warnings.catch_warnings(record=True) as caught:     # the checks' verdict

@@ -212,7 +212,8 @@ def _fatigue(report) -> Table | None:
     for r in report.fatigue["rows"]:
         t.add([r["part"], r["output"], r["road"], fmt(r["speed_kmh"], 3),
                fmt(r["stress_rms"] / 1e6, 3), fmt(r["damage_per_km"], 3),
-               fmt(r["life_km"], 3), fmt(r["life_h"], 3)])
+               fmt(r["life_km"], 3), fmt(r["life_h"], 3)], flagged=r["reason"] is not None,
+              note=r["reason"] or "")
     return t
 
 

@@ -5,6 +5,8 @@ one point. References: Dirlik (1985) [dirlik1985]."""
 
 from __future__ import annotations
 
+from math import inf
+
 from ..fatigue import SNCurve, fatigue_from_spectrum
 
 __all__ = ["fatigue_curve", "fatigue_table"]
@@ -27,12 +29,23 @@ def fatigue_table(spec, cases) -> dict:
             raise ValueError(f"fatigue.parts: unknown output {part['output']!r} of "
                              f"{part['name']!r}; see `randvib models`")
         curve = fatigue_curve(part)
+        order = 2 if cfg["method"] == "narrowband" else 4
         for case in cases:
-            res = fatigue_from_spectrum(case.analysis, part["output"], curve,
-                                        scale=part["scale"], method=cfg["method"])
-            rms = float(res.moments.sigma)
-            rows.append({"part": part["name"], "output": part["output"], "road": case.road,
-                         "speed_kmh": case.speed_kmh, "stress_rms": rms,
-                         "damage_per_km": float(res.damage_per_km),
-                         "life_km": float(res.life_km), "life_h": float(res.life_hours)})
+            row = {"part": part["name"], "output": part["output"], "road": case.road,
+                   "speed_kmh": case.speed_kmh, "reason": None}
+            div = case.analysis.spectrum.divergences.get(part["output"])
+            if div is not None and div.diverges(order):
+                # a spectral moment the method needs is infinite: so is the damage rate
+                sigma = inf if div.diverges(0) else float(
+                    part["scale"] * case.analysis.spectrum.rms(part["output"], warn=False))
+                row.update(stress_rms=sigma, damage_per_km=inf, life_km=0.0, life_h=0.0,
+                           reason=f"the spectral moment lambda_{order} of the stress is "
+                                  f"infinite: {div.reason}")
+            else:
+                res = fatigue_from_spectrum(case.analysis, part["output"], curve,
+                                            scale=part["scale"], method=cfg["method"])
+                row.update(stress_rms=float(res.moments.sigma),
+                           damage_per_km=float(res.damage_per_km),
+                           life_km=float(res.life_km), life_h=float(res.life_hours))
+            rows.append(row)
     return {"method": cfg["method"], "parts": cfg["parts"], "rows": rows}

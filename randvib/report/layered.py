@@ -10,7 +10,7 @@ import warnings
 
 import numpy as np
 
-from ..analysis import analyze
+from ..analysis import analyze, default_frequency_grid
 from ..pavement import moving_response
 from ..pavement.damage import (
     ASPHALT_INSTITUTE_FATIGUE,
@@ -19,10 +19,20 @@ from ..pavement.damage import (
 )
 from ..pavement.layered import presets
 
-__all__ = ["LAYERED_FREQUENCIES", "layered_section"]
+__all__ = ["LAYERED_F_MIN", "layered_frequencies", "layered_section"]
 
-#: Frequency grid of the section [Hz]: the wheels' dynamic loads up to past wheel hop.
-LAYERED_FREQUENCIES = np.geomspace(0.5, 30.0, 96)
+#: Lowest frequency of the section's grid [Hz].
+LAYERED_F_MIN = 0.5
+
+
+def layered_frequencies(vehicle, road, speed: float) -> np.ndarray:
+    """The section's grid [Hz]: from 0.5 Hz to the road's band at this speed (30-80 Hz), six
+    points across the half-power band of the most lightly damped mode, at least 96 points
+    (the layered kernels cost in proportion to the number of frequencies)."""
+    top = 1.05 * road.n_max * speed if road.n_max is not None else 80.0
+    return default_frequency_grid(vehicle, f_min=LAYERED_F_MIN,
+                                  f_max=float(np.clip(top, 30.0, 80.0)), points_per_band=6,
+                                  min_points=96)
 
 _ASPHALT = {"three_layer_asphalt": "AC", "heavy_vehicle_paper_structure": "AC-25"}
 
@@ -58,10 +68,14 @@ def layered_section(spec, ref) -> dict:
     xs = [w.x for w in wheels]
     lo = p.get("x_min", min(xs) - 3.0)
     hi = p.get("x_max", max(xs) + 3.0)
+    if not lo < hi:
+        raise ValueError(f"pavement.x_min: must be below x_max = {hi:g} m (x_max defaults to 3 m "
+                         f"ahead of the first axle), got {lo:g} m")
     x = np.linspace(lo, hi, p["points"])
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        res = analyze(spec.vehicle, ref.road_model, ref.speed, LAYERED_FREQUENCIES,
+        res = analyze(spec.vehicle, ref.road_model, ref.speed,
+                      layered_frequencies(spec.vehicle, ref.road_model, ref.speed),
                       coherence=spec.coherence)
         out = {}
         for name, quantity, layer in (("deflection", "deflection", None),

@@ -117,7 +117,8 @@ def analyse_profile(profile: Profile, segment_length: float = 100.0, *,
     section_length : float, optional
         Length of the PSD sections [m] (default: ``segment_length`` but at least
         :data:`MIN_SECTION` = 100 m, so that the class fit reaches down to about 0.3 cycles/m;
-        the whole profile when it is shorter). Each section's fitted band is in
+        the whole profile when it is shorter). A trailing piece of at least half a section is
+        kept as a shorter last section. Each section's fitted band is in
         ``sections[j][i].iso.n_band``.
 
     Returns
@@ -135,20 +136,23 @@ def analyse_profile(profile: Profile, segment_length: float = 100.0, *,
     if not isinstance(profile, Profile):
         raise TypeError(f"profile: must be a randvib Profile, got {type(profile).__name__}")
     L = check_positive("segment_length", segment_length)
-    h, dx = profile.heights, profile.dx
-    start = float(profile.x[0])
-    segs = tuple(iri(t, dx, L, start=start) for t in h)
+    if section_length is not None:
+        section_length = check_positive("section_length", section_length)
+    h, dx, x = profile.heights, profile.dx, profile.x
+    if np.all(np.ptp(h, axis=1) == 0.0):
+        raise ValueError("profile: every elevation is the same (a flat profile): its IRI is 0 "
+                         "and its PSD zero, there is no roughness to report")
+    start = float(x[0])
+    # positions as measured (a profile need not start at 0 m)
+    segs = tuple(iri(t, segment_length=L, x=x) for t in h)
     two = h.shape[0] == 2
-    mri_ = mri(h[0], h[1], dx, L) if two else None
-    hri_ = hri(h[0], h[1], dx, L) if two else None
-    rn = ride_number(h if two else h[0], dx, L)
-    loc = tuple(localized_roughness(t, dx, threshold=threshold, base_length=base_length)
+    mri_ = mri(h[0], h[1], segment_length=L, x=x) if two else None
+    hri_ = hri(h[0], h[1], segment_length=L, x=x) if two else None
+    rn = ride_number(h if two else h[0], segment_length=L, x=x)
+    loc = tuple(localized_roughness(t, threshold=threshold, base_length=base_length, x=x)
                 for t in h)
     sec_len = section_length if section_length is not None else max(L, MIN_SECTION)
-    sections = []
-    for t in h:
-        try:
-            sections.append(tuple(section_psd(t, dx, sec_len, x0=start)))
-        except ValueError:
-            sections.append(tuple(section_psd(t, dx, None, x0=start)))
-    return ProfileAnalysis(profile, L, segs, mri_, hri_, rn, loc, tuple(sections))
+    length = float(x[-1] - x[0])
+    sections = tuple(tuple(section_psd(t, dx, sec_len if sec_len <= length else None,
+                                       x0=start)) for t in h)
+    return ProfileAnalysis(profile, L, segs, mri_, hri_, rn, loc, sections)
