@@ -37,6 +37,7 @@ from .indices import (
 )
 from .iso2631 import COMFORT_SCALE, WEIGHTINGS, comfort_reaction, weighting
 from .vehicle.body_modes import body_modes
+from .vehicle.model import VehicleModel
 from .vehicle.statics import static_equilibrium
 
 __all__ = [
@@ -215,14 +216,23 @@ def index_stats(res: Analysis, lines=None, *, check: bool = True) -> IndexStats:
 def _statics_and_body_modes(vehicle, labels) -> tuple[np.ndarray | None, dict]:
     """Static values ``Dq q_s`` of the outputs ``labels`` (1, p) and the body-mode
     frequencies of a single vehicle (for :class:`~randvib.indices.IndexStats`)."""
+    if not isinstance(vehicle, VehicleModel):
+        # a closed loop (randvib.active): the statics and body modes of its passive car
+        vehicle = getattr(vehicle, "vehicle", None)
+        if not isinstance(vehicle, VehicleModel):
+            return None, {}
     q_s = vehicle.static_displacement
     if q_s is None:
         try:
             q_s = static_equilibrium(vehicle.M, vehicle.K, vehicle.Kf, vehicle.dofs).displacement
         except ValueError:
             q_s = None
-    idx = vehicle.outputs.index(labels)
-    static = None if q_s is None else (vehicle.outputs.Dq[idx] @ q_s)[None]
+    static = None
+    if q_s is not None:
+        static = np.full((1, len(labels)), np.nan)      # (outputs the car does not have: NaN)
+        have = [j for j, s in enumerate(labels) if s in vehicle.outputs]
+        idx = vehicle.outputs.index([labels[j] for j in have])
+        static[0, have] = vehicle.outputs.Dq[idx] @ q_s
     return static, body_modes(vehicle.M, vehicle.K, vehicle.dofs).frequency
 
 
