@@ -7,7 +7,8 @@ notebooks (``notebooks/``) cite the same way; the works only they cite are the m
 closed forms of Kenney (1954) [kenney1954] and Frýba (1999) [fryba1999], the quarter-car
 closed forms of Gobbi & Mastinu (2001) [gobbi2001], the dynamic-load magnitudes of
 Cebon (1999) [cebon1999], the spectral-estimation textbook of Bendat & Piersol (2010)
-[bendat2010] and the layered-system theory of Burmister (1945) [burmister1945].
+[bendat2010], the layered-system theory of Burmister (1945) [burmister1945] and the SLSQP
+algorithm of Kraft (1988) [kraft1988] (scipy's ``method="SLSQP"``).
 
 Examples
 --------
@@ -114,6 +115,9 @@ REFERENCES: dict[str, str] = {
                   "Procedures, 4th ed., Wiley.",
     "burmister1945": 'D. M. Burmister (1945), "The general theory of stresses and displacements '
                      'in layered systems", Journal of Applied Physics 16:89–94, 126–127, 296–302.',
+    "kraft1988": 'D. Kraft (1988), "A software package for sequential quadratic programming", '
+                 "Technical Report DFVLR-FB 88-28, DFVLR, Institut für Dynamik der Flugsysteme, "
+                 "Oberpfaffenhofen.",
 }
 
 

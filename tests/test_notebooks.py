@@ -31,7 +31,7 @@ HOOK = ROOT / ".githooks" / "pre-commit"
 
 #: notebooks being rewritten into the lesson form on another branch (strict: remove the entry
 #: when the rewrite arrives, or the form test reports an unexpected pass)
-PENDING_FORM = {"08_trade_study.ipynb": "the trade-study rewrite (issue 20) brings the form"}
+PENDING_FORM: dict[str, str] = {}
 
 KEY = re.compile(r"\[([a-z][a-z_]*\d{4}|iso\d+|astm_e\d+|elevendof|chrono)\]")
 GOALS = re.compile(r"^#{1,3}\s*Learning goals\s*$", re.M | re.I)
