@@ -79,6 +79,30 @@ REFERENCES: dict[str, str] = {
                      'stresses", Journal of the Structural Division (ASCE) 106(7):1593–1607.',
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
                  "Hall.",
+    # ---- layered (visco)elastic pavements
+    "rayleigh1885": 'Lord Rayleigh (1885), "On waves propagated along the plane surface of an '
+                    'elastic solid", Proceedings of the London Mathematical Society 17:4–11.',
+    "burmister1945": 'D. M. Burmister (1945), "The general theory of stresses and displacements '
+                     'in layered systems", Journal of Applied Physics 16:89–94, 126–127, '
+                     "296–302.",
+    "timoshenko1970": "S. P. Timoshenko, J. N. Goodier (1970), Theory of Elasticity, 3rd ed., "
+                      "McGraw-Hill.",
+    "ferry1980": "J. D. Ferry (1980), Viscoelastic Properties of Polymers, 3rd ed., Wiley.",
+    "witczak1996": 'M. W. Witczak, O. A. Fonseca (1996), "Revised predictive model for dynamic '
+                   '(complex) modulus of asphalt mixtures", Transportation Research Record '
+                   "1540:15–23.",
+    "booij1982": 'J. C. Booij, G. P. J. M. Thoone (1982), "Generalization of Kramers-Kronig '
+                 'transforms and some approximations of relations between viscoelastic '
+                 'quantities", Rheologica Acta 21:15–24.',
+    "park1999": 'S. W. Park, R. A. Schapery (1999), "Methods of interconversion between linear '
+                'viscoelastic material functions. Part I", International Journal of Solids and '
+                "Structures 36:1653–1675.",
+    "levenberg2016": 'E. Levenberg (2016), "Viscoelastic pavement modeling with a spreadsheet", '
+                     "Proceedings of the 8th International Conference on Maintenance and "
+                     "Rehabilitation of Pavements (MAIREPAV8), Singapore, 746–755.",
+    "skar2020": 'A. Skar, S. Andersen (2020), "ALVA: An adaptive MATLAB package for layered '
+                'viscoelastic analysis", Journal of Open Source Software 5(55):2548, '
+                "doi:10.21105/joss.02548.",
 }
 
 

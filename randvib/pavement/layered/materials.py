@@ -9,17 +9,12 @@ so ``lambda*`` and ``mu*`` scale with ``E*`` (the correspondence principle).
 
 References
 ----------
-.. [1] J. D. Ferry, *Viscoelastic Properties of Polymers*, 3rd ed., Wiley, 1980 (WLF shift).
-.. [2] M. W. Witczak, O. A. Fonseca, "Revised predictive model for dynamic (complex) modulus
-   of asphalt mixtures", Transp. Res. Rec. 1540 (1996) 15-23 (sigmoidal master curve).
-.. [3] J. C. Booij, G. P. J. M. Thoone, "Generalization of Kramers-Kronig transforms and
-   some approximations of relations between viscoelastic quantities", Rheol. Acta 21 (1982)
-   15-24 (phase angle from the slope of the modulus).
-.. [4] S. W. Park, R. A. Schapery, "Methods of interconversion between linear viscoelastic
-   material functions. Part I", Int. J. Solids Struct. 36 (1999) 1653-1675 (Prony fits).
-.. [5] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", Proc. 8th Int.
-   Conf. on Maintenance and Rehabilitation of Pavements (MAIREPAV8), 2016, 746-755
-   (the sigmoidal creep compliance of :class:`PowerLawCreep`).
+* Ferry (1980) [ferry1980]: the Williams–Landel–Ferry shift.
+* Witczak & Fonseca (1996) [witczak1996]: the sigmoidal master curve.
+* Booij & Thoone (1982) [booij1982]: the phase angle from the slope of the modulus.
+* Park & Schapery (1999) [park1999]: Prony-series fits.
+* Levenberg (2016) [levenberg2016]: the sigmoidal creep compliance of
+  :class:`PowerLawCreep`.
 """
 
 from __future__ import annotations
@@ -125,7 +120,7 @@ class KelvinVoigt(ComplexModulus):
 
 
 class WLF:
-    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)`` [1]_.
+    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)`` (Ferry (1980) [ferry1980]).
 
     Parameters
     ----------
@@ -138,7 +133,7 @@ class WLF:
 
     References
     ----------
-    .. [1] J. D. Ferry, *Viscoelastic Properties of Polymers*, 3rd ed., Wiley, 1980.
+    Ferry (1980) [ferry1980].
 
     Examples
     --------
@@ -205,7 +200,7 @@ class PronySeries(ComplexModulus):
 
     ``E*(omega) = E_inf + sum E_i (i omega a_T tau_i) / (1 + i omega a_T tau_i)``,
 
-    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` [4]_.
+    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` (Park & Schapery (1999) [park1999]).
 
     Parameters
     ----------
@@ -221,7 +216,7 @@ class PronySeries(ComplexModulus):
 
     References
     ----------
-    .. [4] S. W. Park, R. A. Schapery, Int. J. Solids Struct. 36 (1999) 1653-1675.
+    Park & Schapery (1999) [park1999].
 
     Examples
     --------
@@ -251,13 +246,13 @@ class PronySeries(ComplexModulus):
 
 
 class SigmoidalMasterCurve(ComplexModulus):
-    """Sigmoidal dynamic-modulus master curve with a time–temperature shift [2]_:
+    """Sigmoidal dynamic-modulus master curve with a time–temperature shift (Witczak & Fonseca (1996) [witczak1996]):
 
     ``log10 |E*| = delta + alpha / (1 + exp(beta - gamma log10 f_r))``, ``f_r = f a_T`` [Hz],
 
     (``|E*|`` in pascals; ``10^delta`` is the low-frequency and ``10^(delta + alpha)`` the
     glassy asymptote), with the phase angle from the slope of the master curve,
-    ``phi = (pi/2) d log|E*| / d log f`` (Booij & Thoone [3]_), so
+    ``phi = (pi/2) d log|E*| / d log f`` (Booij & Thoone (1982) [booij1982]), so
     ``E* = |E*| e^{i phi}``. The approximation is consistent with causality to first order;
     ``omega = 0`` gives the lower asymptote.
 
@@ -273,8 +268,7 @@ class SigmoidalMasterCurve(ComplexModulus):
 
     References
     ----------
-    .. [2] M. W. Witczak, O. A. Fonseca, Transp. Res. Rec. 1540 (1996) 15-23.
-    .. [3] J. C. Booij, G. P. J. M. Thoone, Rheol. Acta 21 (1982) 15-24.
+    Witczak & Fonseca (1996) [witczak1996]; Booij & Thoone (1982) [booij1982].
 
     Examples
     --------
@@ -311,11 +305,11 @@ class SigmoidalMasterCurve(ComplexModulus):
 
 
 class PowerLawCreep(ComplexModulus):
-    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)`` [5]_.
+    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)`` (Levenberg (2016) [levenberg2016]).
 
     The complex modulus is ``1 / D*(omega)`` with ``D*`` of a generalized Kelvin–Voigt
     series fitted to ``D(t)`` (non-negative least squares at collocation times, one
-    retardation time per half decade; Park & Schapery [4]_), so it is causal and exact for
+    retardation time per half decade; Park & Schapery (1999) [park1999]), so it is causal and exact for
     the fitted series; the fit error is reported in ``fit_error`` (max relative, on D(t)).
 
     Parameters
@@ -331,8 +325,7 @@ class PowerLawCreep(ComplexModulus):
 
     References
     ----------
-    .. [4] S. W. Park, R. A. Schapery, Int. J. Solids Struct. 36 (1999) 1653-1675.
-    .. [5] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", MAIREPAV8, 2016.
+    Park & Schapery (1999) [park1999]; Levenberg (2016) [levenberg2016].
 
     Examples
     --------

@@ -38,8 +38,7 @@ def rayleigh_speed(shear_speed: float, nu: float) -> float:
 
     References
     ----------
-    .. [1] Lord Rayleigh, "On waves propagated along the plane surface of an elastic
-       solid", Proc. London Math. Soc. 17 (1885) 4-11.
+    Rayleigh (1885) [rayleigh1885].
 
     Examples
     --------

@@ -2,15 +2,11 @@
 
 References
 ----------
-.. [1] "Establishment of an Eleven-Freedom-Degree Coupling Dynamic Model of Heavy
-   Vehicle–Pavement" (journal article), Appendix B, Table A2 (layers) and §4.1, Table 1
-   (deflections of its finite-element model, fixed at the bottom of the subgrade).
-.. [2] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", Proc. 8th Int.
-   Conf. on Maintenance and Rehabilitation of Pavements (MAIREPAV8), Singapore, 2016,
-   746-755 (the three-layer structure of its ELLEA1/ELLVA1 examples and the asphalt creep
-   compliance of the latter), used again by A. Skar, S. Andersen, "ALVA: An adaptive
-   MATLAB package for layered viscoelastic analysis", J. Open Source Softw. (2020),
-   doi:10.21105/joss.02548.
+* The heavy vehicle–pavement paper [elevendof], Appendix B, Table A2 (layers) and §4.1,
+  Table 1 (deflections of its finite-element model, fixed at the bottom of the subgrade).
+* Levenberg (2016) [levenberg2016]: the three-layer structure of its ELLEA1/ELLVA1 examples
+  and the asphalt creep compliance of the latter, used again by Skar & Andersen (2020)
+  [skar2020].
 """
 
 from __future__ import annotations
@@ -25,7 +21,7 @@ _MPA = 1e6
 
 def heavy_vehicle_paper_structure(loss_factor: float = 0.05, footprint=0.15,
                                   ) -> LayeredPavement:
-    """The seven-layer structure of Table A2 of the heavy vehicle–pavement paper [1]_, on
+    """The seven-layer structure of Table A2 of the heavy vehicle–pavement paper [elevendof], on
     bedrock at the bottom of the 3 m subgrade (the paper's finite-element model is fixed
     there; its Table 1 gives 0 deflection at that depth).
 
@@ -52,8 +48,7 @@ def heavy_vehicle_paper_structure(loss_factor: float = 0.05, footprint=0.15,
 
     References
     ----------
-    .. [1] "Establishment of an Eleven-Freedom-Degree Coupling Dynamic Model of Heavy
-       Vehicle–Pavement", Appendix B, Table A2.
+    The heavy vehicle–pavement paper [elevendof], Appendix B, Table A2.
 
     Examples
     --------
@@ -73,14 +68,14 @@ def heavy_vehicle_paper_structure(loss_factor: float = 0.05, footprint=0.15,
 def three_layer_asphalt(viscoelastic: bool = False, soil_loss_factor: float = 0.05,
                         asphalt_loss_factor: float = 0.1, footprint=0.15) -> LayeredPavement:
     """A typical three-layer asphalt pavement: the structure of Levenberg's ELLEA1/ELLVA1
-    examples [2]_ (also ALVA's validation cases).
+    examples (Levenberg (2016) [levenberg2016]; also ALVA's validation cases).
 
     * asphalt concrete, 150 mm, ``nu = 0.30``: ``E = 3000 MPa`` (the elastic example) or,
       with ``viscoelastic=True``, the creep compliance
       ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)`` with ``D0 = 2.5e-5 /MPa``,
-      ``D_inf = 1e-2 /MPa``, ``n = 0.35``, ``tau = 1000 s`` [2]_;
-    * granular base, 600 mm, ``E = 200 MPa``, ``nu = 0.35`` [2]_;
-    * subgrade half-space, ``E = 40 MPa``, ``nu = 0.40`` [2]_.
+      ``D_inf = 1e-2 /MPa``, ``n = 0.35``, ``tau = 1000 s``;
+    * granular base, 600 mm, ``E = 200 MPa``, ``nu = 0.35``;
+    * subgrade half-space, ``E = 40 MPa``, ``nu = 0.40``.
 
     The densities (2350, 2000, 1800 kg/m³) and the hysteretic loss factors are not part of
     the source (typical values, needed for the dynamic response). The viscoelastic asphalt
@@ -101,8 +96,7 @@ def three_layer_asphalt(viscoelastic: bool = False, soil_loss_factor: float = 0.
 
     References
     ----------
-    .. [2] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", MAIREPAV8,
-       2016.
+    Levenberg (2016) [levenberg2016].
 
     Examples
     --------

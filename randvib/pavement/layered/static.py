@@ -90,10 +90,8 @@ def static_response(model: LayeredPavement, pressure: float, radius: float, r, z
 
     References
     ----------
-    .. [1] D. M. Burmister, "The general theory of stresses and displacements in layered
-       systems", J. Appl. Phys. 16 (1945) 89-94, 126-127, 296-302.
-    .. [2] S. P. Timoshenko, J. N. Goodier, *Theory of Elasticity*, 3rd ed., McGraw-Hill,
-       1970, §138 (uniform circular load on a half-space).
+    Burmister (1945) [burmister1945]; Timoshenko & Goodier (1970) [timoshenko1970], §138
+    (uniform circular load on a half-space).
 
     Examples
     --------
