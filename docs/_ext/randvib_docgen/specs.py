@@ -1,5 +1,5 @@
 """The CLI and spec reference, generated from ``randvib.cli.main --help`` and
-:data:`randvib.specs.schema.SCHEMA` (every table and key: type, unit, default, meaning)."""
+:data:`randvib.specs.SCHEMA` (``randvib/specs/schema.py``) (every table and key: type, unit, default, meaning)."""
 
 from __future__ import annotations
 
@@ -23,6 +23,7 @@ def _literal(text: str) -> list[str]:
 
 def _cell(text: str) -> str:
     text = " ".join(str(text).split())
+    text = re.sub(r"(?<!`)`([^`]+)`(?!`)", r"``\1``", text)    # `cmd` is a literal here
     return text.replace("|", r"\|") if text else "–"
 
 
@@ -54,7 +55,7 @@ def reference_page() -> str:
 
     lines = ["Command line and spec reference", "===============================", "",
              "Generated at build time from the command line's own ``--help`` and from",
-             ":data:`randvib.specs.schema.SCHEMA` (nothing here is written twice).", "",
+             ":data:`randvib.specs.SCHEMA` (``randvib/specs/schema.py``) (nothing here is written twice).", "",
              "The command line", "----------------", ""]
     lines += _literal("$ randvib --help\n" + _help([]))
     for command in commands():
