@@ -20,6 +20,10 @@ from randvib.road import (
 )
 
 
+@pytest.mark.reference(
+    source="Heath (1987) [heath1987]: γ = ΩB K1(ΩB) for an isotropic w = 2 road",
+    quantity="isotropic coherence, numerical integral and fast path",
+    tolerance="atol 1e-6")
 @pytest.mark.parametrize("B", [0.3, 1.3, 1.8, 3.0])
 def test_heath_numeric_equals_bessel_closed_form_for_w2(B):
     """Isotropic road with Gd ~ n^-2: gamma(Omega) = Omega B K1(Omega B) (Heath's closed
@@ -87,6 +91,10 @@ def test_empirical_chen2019_reconstruction():
                                                           rel=1e-12)
 
 
+@pytest.mark.reference(
+    source="Chen et al. (2019) [chen2019] eq. 10 as printed",
+    quantity="squared empirical coherence between wheel tracks",
+    tolerance="rtol 1e-12")
 @pytest.mark.parametrize("B", [1.0, 1.25, 1.8, 2.5])
 def test_empirical_equals_the_published_form_above_min_separation(B):
     """Chen et al. (2019) eq. 10 as printed (a = 1, b = 10 (1 - 0.1^(1/r)), r = 4 B)."""

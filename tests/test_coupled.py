@@ -39,6 +39,11 @@ def fryba(P, beam, v, x, t, n_modes):
     return w_ex
 
 
+@pytest.mark.reference(
+    source="Frýba (1999), Vibration of Solids and Structures under Moving Loads: constant "
+           "force on a simply supported beam",
+    quantity="deflection histories at L/2 and L/4 (3 modes), up to the critical speed",
+    tolerance="atol 1e-3 of the peak")
 @pytest.mark.parametrize("alpha", [0.1, 0.5, 0.95, 1.0])
 def test_constant_force_on_undamped_beam_against_fryba(alpha):
     beam = SimplySupportedBeam(**BRIDGE, zeta=0.0, n_modes=3)
@@ -53,6 +58,11 @@ def test_constant_force_on_undamped_beam_against_fryba(alpha):
     assert beam.critical_speed == pytest.approx(beam.omega[0] * beam.L / np.pi)
 
 
+@pytest.mark.reference(
+    source="scipy.integrate.solve_ivp (DOP853, rtol 1e-10) on the coupled ODEs written out by "
+           "hand",
+    quantity="mid-span deflection of a damped beam crossed by a sprung mass",
+    tolerance="atol 2e-3 of the peak")
 def test_moving_sprung_mass_against_independent_ode_solution():
     """1-DOF vehicle (mass on spring + damper) on a damped beam; the coupled ODEs written out by
     hand and integrated with scipy's DOP853 (rtol 1e-10) as the independent solution."""
@@ -148,6 +158,11 @@ def test_fast_approach_and_exit_equal_the_coupled_loop_on_a_foundation_beam():
                                rtol=1e-9, atol=1e-9 * np.abs(ref.history("body.disp")).max())
 
 
+@pytest.mark.reference(
+    source="Kim et al. (1997) [kim1997] Tables 1–2",
+    quantity="bridge first frequency 2.35 Hz; truck body 4.0 Hz and axle hop 19.5 Hz",
+    tolerance="rtol 0.02 (bridge); rtol 0.15 (truck: geometry assumed)",
+    agreement="3.55 Hz body, 22.0 Hz axle")
 def test_kim_kawatani_lee_bridge_and_truck_frequencies():
     """Bridge: the paper's 2.35 Hz within 2 %. Truck: the paper reports 4.0 Hz (body) and
     19.5 Hz (axle); with our assumed geometry (Fig. 7 is missing: 4.0 m wheelbase, CG at 70 %,

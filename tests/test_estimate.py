@@ -15,6 +15,10 @@ from randvib.estimate import default_nperseg, welch_spectrum
     (2, 777, 777, 10.0),          # one segment
     (5, 20000, None, 20.0),       # default segment length
 ])
+@pytest.mark.reference(
+    source="scipy.signal.csd (independent library)",
+    quantity="every element of the Welch spectral matrix equals conj(csd(a, b)); frequencies",
+    tolerance="rtol 1e-12")
 def test_every_element_is_the_conjugate_of_scipy_csd(p, n, nperseg, fs):
     """randvib's S_ab = E[A conj(B)] is conj(scipy.signal.csd(a, b)) for every pair."""
     rng = np.random.default_rng(p * n)

@@ -7,6 +7,10 @@ from randvib.fatigue import spectral_moments
 from randvib.warnings import VarianceTruncationWarning
 
 
+@pytest.mark.reference(
+    source="closed forms of band-limited white noise; Rice (1944) [rice1944] rates",
+    quantity="spectral moments, ν0, νp, α1, α2",
+    tolerance="rtol 1e-5")
 @pytest.mark.parametrize("a, b", [(0.0, 10.0), (5.0, 6.0), (2.0, 40.0)])
 def test_band_limited_white_noise_closed_forms(a, b):
     """G = 1 on [a, b] Hz: lambda_i = (2 pi)^i (b^(i+1) - a^(i+1)) / (i + 1)."""

@@ -48,6 +48,11 @@ def spring_stress():
     return f, (5.0e3) ** 2 * res.psd("stroke.W")                  # MPa²/Hz
 
 
+@pytest.mark.reference(
+    source="fatpack rainflow counting (ASTM E1049) of synthesized records; Dirlik (1985) "
+           "[dirlik1985]",
+    quantity="damage rate of a broadband vehicle stress: rainflow of time records vs Dirlik",
+    tolerance="rtol 0.05")
 def test_rainflow_damage_matches_dirlik_on_a_broadband_vehicle_stress(spring_stress):
     f, psd = spring_stress
     assert float(rv.fatigue.spectral_moments(f, psd).alpha2) < 0.5      # broad band

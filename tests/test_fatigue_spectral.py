@@ -51,6 +51,11 @@ def _flife(method, sd):
             }[method]()
 
 
+@pytest.mark.reference(
+    source="FLife (Zorman, Slavič & Boltežar 2023), independent library",
+    quantity="damage rate by narrowband, Wirsching–Light, Dirlik, Tovo–Benasciutti and "
+             "Zhao–Baker",
+    tolerance="rtol 1e-6")
 @pytest.mark.parametrize("case", sorted(PSDS))
 @pytest.mark.parametrize("method", rv.fatigue.METHODS)
 def test_every_method_equals_flife(case, method):
@@ -72,6 +77,10 @@ def test_range_based_curve_converted_like_flife(method):
     assert ours == pytest.approx(1.0 / life, rel=1e-6)
 
 
+@pytest.mark.reference(
+    source="closed form D = ν0 (√2 σ)^k Γ(1 + k/2) / C (Bendat 1964), moments by hand",
+    quantity="narrowband damage rate",
+    tolerance="rtol 1e-12")
 @pytest.mark.parametrize("case", sorted(PSDS))
 @pytest.mark.parametrize("k", [3.0, 5.0, 7.3])
 def test_narrowband_closed_form(case, k):
@@ -85,6 +94,10 @@ def test_narrowband_closed_form(case, k):
         expected, rel=1e-12)
 
 
+@pytest.mark.reference(
+    source="FLife (independent library)",
+    quantity="amplitude PDF (narrowband, Dirlik, Zhao–Baker)",
+    tolerance="atol 1e-6 of the peak")
 @pytest.mark.parametrize("case", sorted(PSDS))
 @pytest.mark.parametrize("method, cls", [("narrowband", FLife.Narrowband),
                                          ("dirlik", FLife.Dirlik),

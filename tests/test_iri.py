@@ -114,6 +114,12 @@ SOREL_IRREGULAR = [11.174096205505, 10.330460904747, 10.783324943295, 10.6977441
                    10.885416514631]      # x_i = 0.25 i + 0.08 sin(1.7 i), no averaging
 
 
+@pytest.mark.reference(
+    source="Sroubek, Sorel & Zak (2021), published Python IRI code (semi-analytical method "
+           "2), run on the same profile",
+    quantity="per-segment IRI (100 m segments) at dx = 0.25 m and 0.05 m",
+    tolerance="rtol 2e-4",
+    agreement="1.1e-4 (0.25 m), 1.3e-5 (0.05 m)")
 def test_per_segment_iri_matches_published_implementation_regular():
     x = np.arange(0.0, 500.0 + 0.125, 0.25)
     res = iri(_reference_profile(x), 0.25, 100.0)
@@ -123,6 +129,11 @@ def test_per_segment_iri_matches_published_implementation_regular():
     np.testing.assert_allclose(res.iri[:4], SOREL_005, rtol=2e-4)   # measured 1.3e-5
 
 
+@pytest.mark.reference(
+    source="Sroubek, Sorel & Zak (2021), published Python IRI code, irregular positions",
+    quantity="per-segment IRI of an irregularly sampled profile",
+    tolerance="rtol 1e-3",
+    agreement="2.7e-4")
 def test_per_segment_iri_matches_published_implementation_irregular():
     i = np.arange(2001)
     x = 0.25 * i + 0.08 * np.sin(1.7 * i)
@@ -160,6 +171,11 @@ def test_irregular_sampling_with_moving_average_equals_regular_sampling():
 
 # ---------------------------------------------------------------------------- MRI / HRI
 
+@pytest.mark.reference(
+    source="closed form with the ASTM E1926 [astm_e1926] quarter car: HRI = |cos(φ/2)| IRI "
+           "for phase-shifted sinusoids",
+    quantity="HRI and MRI of two sinusoidal tracks",
+    tolerance="rtol 2e-3")
 def test_mri_hri_closed_forms():
     """l = A sin(kx), r = A sin(kx + phi): HRI = |cos(phi/2)| IRI(l), MRI = IRI(l)."""
     x = np.arange(0.0, 1000.0 + 0.05, 0.1)

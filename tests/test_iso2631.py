@@ -30,12 +30,20 @@ def test_ride_keeps_the_moved_names():
     assert rv.ride.COMFORT_SCALE is iso2631.COMFORT_SCALE
 
 
+@pytest.mark.reference(
+    source="ISO 2631-1:1997 [iso2631] Table 3",
+    quantity="|Wk(4 Hz)| = 0.967 and |Wd(1 Hz)| = 1.011",
+    tolerance="atol 5e-4")
 def test_spot_values_table_3():
     """ISO 2631-1:1997 Table 3: Wk(4 Hz) = 0.967, Wd(1 Hz) = 1.011."""
     assert abs(weighting("Wk", 4.0)) == pytest.approx(0.967, abs=5e-4)
     assert abs(weighting("Wd", 1.0)) == pytest.approx(1.011, abs=5e-4)
 
 
+@pytest.mark.reference(
+    source="ISO 2631-1:1997 [iso2631] Annex A (filter parameters)",
+    quantity="transition filter of We at f equals that of Wd at 2 f",
+    tolerance="rtol 1e-12")
 def test_we_is_wd_shifted_one_octave_down():
     """Annex A: We and Wd share Q4 = 0.63 with f3 = f4 = 1 Hz vs 2 Hz, so their transition
     filters satisfy Ht_We(f) = Ht_Wd(2 f) (the band-limiting filters are common)."""
@@ -51,6 +59,10 @@ def test_we_is_wd_shifted_one_octave_down():
                                weighting("Wd", 2 * f) / band(2 * f), rtol=1e-12)
 
 
+@pytest.mark.reference(
+    source="ISO 2631-1:1997 [iso2631] estimated VDV, by hand",
+    quantity="eVDV = 1.4 a_w T^¼ of 0.5 m/s² over 8 h = 9.1190 m/s^1.75",
+    tolerance="atol 1e-4")
 def test_estimated_vdv_hand_value():
     """eVDV = 1.4 a_w T^¼: 1.4 x 0.5 x 28800^¼ = 0.7 x 13.02714 = 9.1190 m/s^1.75."""
     assert estimated_vdv(0.5, H8) == pytest.approx(9.1190, abs=1e-4)
@@ -117,6 +129,10 @@ def test_health_guidance_uses_measured_vdv_when_given():
     (2.2, ("very uncomfortable", "extremely uncomfortable")),
     (4.0, ("extremely uncomfortable",)),
 ])
+@pytest.mark.reference(
+    source="ISO 2631-1:1997 [iso2631] Annex C.2.3",
+    quantity="comfort reactions of a_w in the overlapping bands",
+    tolerance="exact")
 def test_annex_c_overlapping_bands(aw, expected):
     """ISO 2631-1 Annex C.2.3 bands: <0.315, 0.315–0.63, 0.5–1, 0.8–1.6, 1.25–2.5, >2."""
     assert comfort_reactions(aw) == expected

@@ -56,6 +56,11 @@ def surface_deflection_half_space(q, a, E, nu, r):
     return out
 
 
+@pytest.mark.reference(
+    source="Huang (2004) [huang2004] eq. 2.4–2.8 (Love's solution on the axis of a circular "
+           "load)",
+    quantity="deflection and vertical, radial, tangential stress on the axis of a half-space",
+    tolerance="rtol 1e-3")
 @pytest.mark.parametrize("nu", [0.25, 0.35, 0.45])
 def test_half_space_axis_against_love(nu):
     q, a, E = 0.7 * MPA, 0.15, 100 * MPA
@@ -68,6 +73,10 @@ def test_half_space_axis_against_love(nu):
     np.testing.assert_allclose(res.stress_t[:, 0], sr, rtol=1e-3, atol=1e-4 * q)
 
 
+@pytest.mark.reference(
+    source="Timoshenko & Goodier (1970) [timoshenko1970] §138 (elliptic integrals)",
+    quantity="surface deflection basin of a half-space, through a stack of identical layers",
+    tolerance="rtol 1e-3")
 def test_surface_deflection_through_layers_against_timoshenko_goodier():
     """Two identical layers over an identical half-space: the assembled stack and the
     surface subtraction must give the half-space's surface basin."""

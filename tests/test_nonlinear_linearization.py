@@ -49,6 +49,11 @@ def duffing(k3, zeta=0.05, f0=1.0):
     return model, NonlinearVehicle(model, {"x.disp": CubicSpring(k3)}), k, c
 
 
+@pytest.mark.reference(
+    source="Roberts & Spanos (1990) [roberts1990]: Gaussian-closure fixed point of the "
+           "Duffing oscillator",
+    quantity="statistically linearized displacement variance and equivalent stiffness",
+    tolerance="rtol 1e-5")
 def test_duffing_variance_solves_the_closed_form_fixed_point():
     """Gaussian closure for x'' + c x' + k x + k3 x³ = w: k_eq = k + 3 k3 s², s² = theta/k_eq
     with theta = G_F / (4 c) (G_F the one-sided force PSD per Hz), so
@@ -69,6 +74,12 @@ def test_duffing_variance_solves_the_closed_form_fixed_point():
     assert res.history[-1].change < 1e-8
 
 
+@pytest.mark.reference(
+    source="Caughey (1963) [caughey1963]: exact stationary (Fokker–Planck) density of the "
+           "Duffing oscillator",
+    quantity="Newmark–Newton Monte Carlo variance, 32 records",
+    tolerance="3.5 standard errors",
+    agreement="Gaussian closure 7.2 % low (asserted as its known error)")
 def test_duffing_time_domain_reproduces_the_fokker_planck_variance():
     """The exact stationary density of x'' + c x' + U'(x) = w (two-sided S0 per rad/s) is
     p(x) ~ exp(-c U(x) / (pi S0)) (Caughey (1963) [caughey1963]); Newmark-Newton Monte Carlo

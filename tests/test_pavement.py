@@ -31,6 +31,11 @@ def residue_frf(EI, m, k, c, xi, omega, v):
     return out
 
 
+@pytest.mark.reference(
+    source="Hetényi (1946) [hetenyi1946]: static deflection of a beam on an elastic "
+           "foundation",
+    quantity="follow-up FRF at ω = 0, v = 0",
+    tolerance="atol 1e-6 of the peak")
 def test_static_limit_is_hetenyi():
     beam = BeamOnFoundation(**BEAM)
     x = np.linspace(-8, 8, 33)
@@ -40,6 +45,12 @@ def test_static_limit_is_hetenyi():
     np.testing.assert_allclose(H[0].imag, 0.0, atol=1e-12)
 
 
+@pytest.mark.reference(
+    source="Kenney (1954) closed form, peak β/(2k)/√(1 - α²); contour (residue) integration "
+           "of the wavenumber integral",
+    quantity="moving constant load on an undamped beam on a foundation: peak and deflection "
+             "along x",
+    tolerance="rtol 1e-5 (peak); atol 1e-4 of the peak (along x)")
 @pytest.mark.parametrize("alpha", [0.2, 0.5, 0.8, 0.95])
 def test_undamped_moving_constant_load_kenney(alpha):
     beam = BeamOnFoundation(**BEAM)
@@ -237,6 +248,11 @@ def test_grid_warning_and_bad_parameters():
 
 # ---------------------------------------------------------------------------- joints
 
+@pytest.mark.reference(
+    source="Sun (2013) [sun2013] Table 1 and its 4 : 1.78 : 1.62 : 1",
+    quantity="zero-frequency spectra of rectangular, parabolic, cosine and triangular slab "
+             "joints",
+    tolerance="rtol 1e-12 (closed forms); atol 5e-3 (the paper's rounded ratios)")
 def test_joint_spectra_ratios_4_16_9_16_pi2_1():
     S0 = {s: rv.road.Joints(5.0, 0.03, 0.01, s).spectrum(0)[0]
           for s in ("rectangular", "parabolic", "cosine", "triangular")}
@@ -249,6 +265,10 @@ def test_joint_spectra_ratios_4_16_9_16_pi2_1():
     np.testing.assert_allclose(S0["cosine"] / S0["triangular"], 1.62, atol=5e-3)
 
 
+@pytest.mark.reference(
+    source="Sun (2013) [sun2013] eq. 15",
+    quantity="Fourier coefficients of the joint profiles, closed form vs numerical quadrature",
+    tolerance="atol 1e-10 of a_0")
 @pytest.mark.parametrize("shape", ["rectangular", "parabolic", "cosine", "triangular"])
 def test_joint_numeric_fourier_coefficients_equal_closed_forms(shape):
     j = rv.road.Joints(d=5.0, width=0.3, depth=0.01, shape=shape)

@@ -63,6 +63,11 @@ def test_gaussian_and_deterministic_amplitudes_have_the_same_expected_psd():
     assert np.var(prof.heights[0]) == pytest.approx(var_model, rel=0.15)
 
 
+@pytest.mark.reference(
+    source="Heath (1987) [heath1987] isotropic coherence and the shift model",
+    quantity="Welch coherence of synthesized two-track profiles, in 6 bands",
+    tolerance="atol 0.06 per band",
+    agreement="< 0.05 over 8 seeds")
 @pytest.mark.parametrize("coherence", [Isotropic(), Shift(0.6)], ids=["isotropic", "shift"])
 def test_two_track_coherence_matches_model(coherence):
     road = ISO8608("C", n_min=0.02, n_max=3.0)
@@ -83,6 +88,11 @@ def test_two_track_coherence_matches_model(coherence):
         assert abs(np.mean(got[m]) - np.mean(target[m])) < 0.06
 
 
+@pytest.mark.reference(
+    source="closed form: variance and spectrum of the filtered white noise of Xia et al. "
+           "(2015) [xia2015]",
+    quantity="variance and Welch PSD (scipy.signal.welch) of a synthesized profile",
+    tolerance="rtol 0.08 (variance); 0.06 (mean PSD ratio)")
 def test_filtered_white_noise_exact_discretisation():
     road = FilteredWhiteNoise(Gd0=256e-6, n00=0.05)
     prof = synthesize(road, 20000.0, 0.2, rng=2, method="filtered-white-noise")

@@ -47,6 +47,10 @@ def test_band_limits_zero_outside_and_default_unbounded():
     assert ISO8608("C")(1e-4) == pytest.approx(256e-6 * (1e-4 / 0.1) ** -2, rel=1e-14)
 
 
+@pytest.mark.reference(
+    source="Chen et al. (2019) [chen2019] eq. 8",
+    quantity="temporal road PSD G(f) = Gq(n0) n0² v / f² of a w = 2 road, one-sided per Hz",
+    tolerance="rtol 1e-14")
 def test_temporal_form_matches_chen2019_eq8():
     """G(f) = Gq(n0) n0² v / f² for W = 2 (Chen et al. 2019, eq. 8, per Hz)."""
     road = BandLimitedPowerLaw(256e-6, n_min=0.011, n_max=2.83)
@@ -71,6 +75,11 @@ def test_per_rad_and_two_sided_constructors_round_trip_exactly():
     assert iso_a(0.1) == pytest.approx(16e-6, rel=1e-13)
 
 
+@pytest.mark.reference(
+    source="Kim et al. (1997) [kim1997]: alpha = 0.003, 0.01, 0.03 are 'Good', 'Average', "
+           "'Poor'",
+    quantity="ISO 8608 class of the Kim–Kawatani spectrum (B, C, D) and its value at n = 0.1",
+    tolerance="class exact; rtol 1e-14")
 def test_kim_kawatani_good_road_is_iso_class_b():
     """Kim et al. (1997): alpha = 0.003 cm²/(m/cycle), beta = 0.02, n = 2.5 is 'Good' (ISO class B);
     0.01 'Average' (C) and 0.03 'Poor' (D)."""
@@ -87,6 +96,12 @@ def _two_sided_variance(model):
     return 2 * val
 
 
+@pytest.mark.reference(
+    source="closed form: variances of the correlation functions of the rational forms of Sun "
+           "(2013) [sun2013]",
+    quantity="variance by adaptive quadrature (scipy.integrate.quad), two-sided S and "
+             "one-sided Gd",
+    tolerance="rtol 1e-6")
 @pytest.mark.parametrize(
     "model, expected",
     [
@@ -103,6 +118,11 @@ def test_rational_forms_variances_closed_form(model, expected):
     assert val == pytest.approx(expected, rel=1e-6)
 
 
+@pytest.mark.reference(
+    source="Sun (2013) [sun2013] eq. 2a",
+    quantity="damped-cosine S(Ω) vs the cosine transform of R(X) = σ² e^{-a|X|} cos(bX) "
+             "(quad)",
+    tolerance="rtol 1e-6")
 def test_damped_cosine_is_transform_of_its_correlation():
     """R(X) = sigma² e^{-a|X|} cos(bX) <-> S0 = sigma² a / pi (Sun (2013) eq. 2a)."""
     sigma2, a, b = 1.5e-5, 0.4, 1.1

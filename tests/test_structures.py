@@ -19,6 +19,10 @@ def point_load_deflection(P, a, x, L, EI):
     return point_load_deflection(P, L - a, L - x, L, EI)
 
 
+@pytest.mark.reference(
+    source="Roark's Formulas for Stress and Strain, Table 8.1 case 1e",
+    quantity="static deflection of a simply supported beam by its 60-mode series",
+    tolerance="rtol 1e-5")
 @pytest.mark.parametrize("a, x", [(10.0, 10.0), (10.0, 4.0), (6.0, 15.0), (17.5, 2.0)])
 def test_static_deflection_converges_to_the_point_load_closed_form(a, x):
     """The modal series sum_k phi_k(x) phi_k(a) P / w_k² is the Fourier series of the static
