@@ -98,7 +98,10 @@ def scan(tests: Path) -> list[Reference]:
 def _cell(text: str) -> str:
     from .bibliography import link_citations
 
-    lines = [" ".join(text.split())]
+    text = " ".join(text.split())
+    for char in ("\\", "|", "*", "`"):    # free text: no reST markup
+        text = text.replace(char, "\\" + char)
+    lines = [text]
     link_citations(None, "", "", None, None, lines)
     return lines[0] or "–"
 
