@@ -21,7 +21,7 @@ import randvib  # noqa: E402
 
 project = "randvib"
 author = "the randvib developers"
-copyright = "the randvib developers"  # noqa: A001
+copyright = "the randvib developers"
 release = randvib.__version__
 version = ".".join(release.split(".")[:2])
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -147,7 +148,7 @@ def weighting(name: str, f) -> np.ndarray:
     """
     if name not in WEIGHTINGS:
         raise ValueError(f"name: unknown weighting {name!r}; choose from {list(WEIGHTINGS)}")
-    p = WEIGHTINGS[name]
+    p: dict[str, Any] = WEIGHTINGS[name]
     f_arr = np.asarray(f, dtype=float)
     if np.any(~np.isfinite(f_arr)) or np.any(f_arr < 0):
         raise ValueError("f: frequencies must be finite and >= 0")

@@ -11,6 +11,8 @@ this estimate is for finite variances that a grid cuts short.)
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 __all__ = ["GridTails", "truncation_message"]
@@ -39,12 +41,12 @@ class GridTails:
         low = np.flatnonzero(f <= 1.5 * f[0])
         if low.size < 4:
             low = np.arange(min(4, f.size))
-        self.ends = []
+        self.ends: list[tuple[Any, ...]] = []
         for sel in (up, low):
             ff = f[sel]
             ok = bool(np.all(ff > 0)) and ff.size >= 2 and ff[-1] / ff[0] >= 1.0001
-            lx = np.log(ff) if ok else None
-            lxc = lx - lx.mean() if ok else None
+            lx: Any = np.log(ff) if ok else None
+            lxc: Any = lx - lx.mean() if ok else None
             self.ends.append((sel, ok, lx, lxc, float((lxc ** 2).sum()) if ok else 0.0))
 
     def shares(self, G: np.ndarray, total: np.ndarray):

@@ -26,7 +26,8 @@ _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__)) + os.sep
 
 def warn(message: str, category: type[Warning]) -> None:
     """``warnings.warn(message, category)`` attributed to the first frame outside randvib."""
-    level, frame = 2, inspect.currentframe().f_back  # stacklevel 1: this function, 2: caller
+    here = inspect.currentframe()
+    level, frame = 2, (here.f_back if here is not None else None)  # 1: this function, 2: caller
     while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
         level += 1
         frame = frame.f_back

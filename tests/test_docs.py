@@ -127,7 +127,7 @@ def test_spec_reference_lists_every_key_with_type_unit_default():
     page = specs.reference_page()
     for table, keys in SCHEMA.items():
         assert (f"``{table}``" if table else "top level") in page
-        for name, key in keys.items():
+        for name in keys:
             row = page.split(f"   * - ``{name}``\n", 1)
             assert len(row) == 2, (table, name)
     assert "randvib sweep --help" in page and "--workers" in page
@@ -178,7 +178,7 @@ def test_guide_examples_run(page, capsys):
     blocks = re.findall(r"```python\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.S)
     namespace: dict = {"__name__": "__guide__"}
     for i, block in enumerate(blocks):
-        exec(compile(block, f"{page.name}[{i}]", "exec"), namespace)  # noqa: S102
+        exec(compile(block, f"{page.name}[{i}]", "exec"), namespace)
 
 
 # ---------------------------------------------------------------- docstrings

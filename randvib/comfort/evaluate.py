@@ -111,8 +111,8 @@ class ComfortResult:
     health: HealthGuidance | None = None
     source: str | None = None
     column: str | None = None
-    weighted: np.ndarray = field(default=None, repr=False, compare=False)
-    running: np.ndarray = field(default=None, repr=False, compare=False)
+    weighted: np.ndarray | None = field(default=None, repr=False, compare=False)
+    running: np.ndarray | None = field(default=None, repr=False, compare=False)
     psd: WeightedPSD | None = field(default=None, repr=False, compare=False)
 
     def to_dict(self) -> dict:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import Any
 
 import numpy as np
 from scipy import fft as sp_fft
@@ -111,7 +112,7 @@ def _digital_section(b, a, fs):
 
 def _lead_samples(zeros, poles, gain, name, fs) -> float:
     """Low-frequency phase lead of the digital cascade over the analogue one [samples]."""
-    p = WEIGHTINGS[name]
+    p: dict[str, Any] = WEIGHTINGS[name]
     f_lo = 2 * p["f1"]
     f = np.geomspace(f_lo, max(min(p["f2"], 0.05 * fs), 1.5 * f_lo), 16)
     w = 2 * np.pi * f / fs
@@ -123,13 +124,15 @@ def _lead_samples(zeros, poles, gain, name, fs) -> float:
 
 @functools.lru_cache(maxsize=64)
 def _design(name: str, fs: float) -> np.ndarray:
-    zeros, poles, gain = [], [], 1.0
+    zero_list: list[np.ndarray] = []
+    pole_list: list[np.ndarray] = []
+    gain = 1.0
     for b, a in analog_sections(name):
         z, p, g = _digital_section(b, a, fs)
-        zeros.append(z)
-        poles.append(p)
+        zero_list.append(z)
+        pole_list.append(p)
         gain *= g
-    zeros, poles = np.concatenate(zeros), np.concatenate(poles)
+    zeros, poles = np.concatenate(zero_list), np.concatenate(pole_list)
     lead = _lead_samples(zeros, poles, gain, name, fs)
     delay = max(0, round(lead) - 1)
     frac = lead - delay

@@ -123,7 +123,8 @@ SHELL_FATIGUE = FatigueCrackingLaw(0.0685, 5.671, 2.363, "Shell fatigue")
 ASPHALT_INSTITUTE_RUTTING = RuttingLaw(1.365e-9, 4.477, "Asphalt Institute (1982) rutting")
 SHELL_RUTTING = RuttingLaw(6.15e-7, 4.0, "Shell rutting (50 % reliability)")
 
-_LAWS = {"asphalt_institute_fatigue": ASPHALT_INSTITUTE_FATIGUE,
+_LAWS: dict[str, FatigueCrackingLaw | RuttingLaw] = {
+         "asphalt_institute_fatigue": ASPHALT_INSTITUTE_FATIGUE,
          "shell_fatigue": SHELL_FATIGUE,
          "asphalt_institute_rutting": ASPHALT_INSTITUTE_RUTTING,
          "shell_rutting": SHELL_RUTTING,

@@ -24,6 +24,7 @@ With several wheels at offsets ``x_j`` (and ``y_j``), ``H_j(xi) = H(xi - x_j)`` 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import special
@@ -335,7 +336,7 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
         Hs, H0 = [], []
         for j in range(N):
             xj, yj = pos[j]
-            kw = dict(quantity=quantity, n_kappa=n_kappa, check=check)
+            kw: dict[str, Any] = dict(quantity=quantity, n_kappa=n_kappa, check=check)
             if model.dims == 2:
                 kw["y"] = y - yj
             Hs.append(follow_up_frf(model, x - xj, f, v, **kw))

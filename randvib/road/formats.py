@@ -47,7 +47,7 @@ UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6, "km": 1e3,
 _UNIT_IN_NAME = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]+?)\s*[\])]\s*$")
 
 
-def _unit_factor(unit: str, where: str) -> float:
+def _unit_factor(unit: str | None, where: str) -> float:
     key = str(unit).strip()
     if key not in UNITS and key.lower() in UNITS:
         key = key.lower()
@@ -140,7 +140,9 @@ def read_profile_csv(path, *, units: str | Sequence[str] | None = None,
     (0.25, [0.0015, 0.0025, 0.0])
     """
     path = Path(path)
-    rows, lines, header = [], [], None
+    rows: list[list[str]] = []
+    lines: list[int] = []
+    header = None
     with path.open(encoding="utf-8-sig") as fh:
         for ln, raw in enumerate(fh, start=1):
             text = raw.strip()

@@ -37,6 +37,8 @@ Transportation Research Record 1215, 165–172.
 
 from __future__ import annotations
 
+from typing import Any, cast
+
 import numpy as np
 from scipy import signal
 
@@ -152,7 +154,7 @@ class GoldenCarRun:
         out = np.zeros(m)
         zf = np.empty(4, complex)
         for j in range(4):                   # four first-order modal recursions (lfilter)
-            a, b, w0 = self._a[j], self._b[j], self._zi[j]
+            a, b, w0 = self._a[j], self._b[j], cast(np.ndarray, self._zi)[j]
             wj, z = signal.lfilter([b], [1.0, -a], slope, zi=np.array([a * w0]))
             out += (self._car.c[j] * wj).real
             zf[j] = z[0] / a
@@ -284,7 +286,8 @@ def mri(left, right, dx: float | None = None, segment_length: float | None = Non
     True
     """
     lt, rt = _two_tracks(left, right)
-    a, b = iri(lt, dx, segment_length, x=x), iri(rt, dx, segment_length, x=x)
+    a: Any = iri(lt, dx, segment_length, x=x)
+    b: Any = iri(rt, dx, segment_length, x=x)
     if segment_length is None:
         return 0.5 * (a + b)
     return SegmentIRI(a.start, a.end, 0.5 * (a.iri + b.iri), 0.5 * (a.overall + b.overall),

@@ -44,6 +44,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 from scipy import signal
@@ -119,7 +120,7 @@ class Profile:
 
     def iri(self, track: int = 0) -> float:
         """International Roughness Index of one track [m/km]."""
-        return iri(self.heights[track], self.dx)
+        return cast(float, iri(self.heights[track], self.dx))
 
     def iso_class(self, track: int = 0) -> ISOClassEstimate:
         """ISO 8608 class estimate of one track."""

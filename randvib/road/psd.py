@@ -13,6 +13,8 @@ At a constant speed ``v`` [m/s] the road seen by a wheel has the one-sided tempo
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import check_finite_array, check_positive, check_speed, reject_unknown, renamed
@@ -90,8 +92,9 @@ class RoadPSD:
     def _gd(self, n: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def __call__(self, n) -> np.ndarray:
-        """One-sided PSD Gd(n) [m³] at spatial frequencies ``n`` [cycles/m] (n >= 0)."""
+    def __call__(self, n) -> Any:
+        """One-sided PSD Gd(n) [m³] at spatial frequencies ``n`` [cycles/m] (n >= 0): an
+        array, or a float for a scalar ``n``."""
         n_arr = check_finite_array("n", n)
         if np.any(n_arr < 0):
             raise ValueError(f"n: spatial frequencies must be >= 0, got min {n_arr.min()!r}")

@@ -17,6 +17,7 @@ road profile", Transportation Research Record 1501, 1–12 [sayers1995]; ASTM E1
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import signal
@@ -277,7 +278,7 @@ def segment_averages(run: CarRun, segment_length: float | None, power: int,
     cut by a boundary shared by length.
     """
     value = run.values(power) * run.h
-    overall = mean_power(value.sum(), run.h.sum(), power)
+    overall: Any = mean_power(value.sum(), run.h.sum(), power)
     if segment_length is None:
         return overall, None
     L = check_positive("segment_length", segment_length)

@@ -92,10 +92,10 @@ def _positions(wheels: Sequence) -> tuple[tuple[str, ...], np.ndarray, np.ndarra
         else:
             raise TypeError(f"wheels: entry {j} must have .x and .y or be (name, x, y), "
                             f"got {w!r}")
-    xy = np.array(xy, dtype=float)
-    if not np.all(np.isfinite(xy)):
-        raise ValueError(f"wheels: positions must be finite, got {xy.tolist()}")
-    return tuple(names), xy[:, 0], xy[:, 1]
+    pos = np.array(xy, dtype=float)
+    if not np.all(np.isfinite(pos)):
+        raise ValueError(f"wheels: positions must be finite, got {pos.tolist()}")
+    return tuple(names), pos[:, 0], pos[:, 1]
 
 
 @dataclass(frozen=True)
@@ -262,4 +262,5 @@ def profile_inputs(profile: Profile, wheels: Sequence, speed: float, nt: int,
     slopes = np.column_stack([np.interp(s + d, profile.x, gradient[k])
                               for d, k in zip(ahead, track, strict=True)])
     band = profile.n_band or (1.0 / profile.length, 0.5 / profile.dx)
-    return WheelInputs(heights, slopes, v, run.dt, run.names, profile, tuple(band))
+    return WheelInputs(heights, slopes, v, run.dt, run.names, profile,
+                       (float(band[0]), float(band[1])))

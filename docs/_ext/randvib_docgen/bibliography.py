@@ -37,7 +37,7 @@ def link_citations(app, what, name, obj, options, lines: list[str]) -> None:
 
     for i, line in enumerate(lines):
         stripped = line.lstrip()
-        if stripped.startswith((">>>", "...")) or "``" in line and _inside_literal(line):
+        if stripped.startswith((">>>", "...")) or ("``" in line and _inside_literal(line)):
             continue
         lines[i] = _CITATION.sub(repl, line)
 

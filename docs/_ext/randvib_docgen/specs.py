@@ -1,5 +1,5 @@
-"""The CLI and spec reference, generated from ``randvib.cli.main --help`` and
-:data:`randvib.specs.SCHEMA` (``randvib/specs/schema.py``) (every table and key: type, unit, default, meaning)."""
+"""The CLI and spec reference, generated from ``randvib.cli.main --help`` and from
+``randvib/specs/schema.py`` (every table and key: type, unit, default, meaning)."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def _table(title: str, keys: dict) -> list[str]:
         lines += [f"   * - ``{name}``", f"     - {_cell(key.type)}",
                   f"     - {_cell(key.unit)}", f"     - {_default(key)}",
                   f"     - {_cell(key.doc)}"]
-    return lines + [""]
+    return [*lines, ""]
 
 
 def reference_page() -> str:
@@ -55,7 +55,8 @@ def reference_page() -> str:
 
     lines = ["Command line and spec reference", "===============================", "",
              "Generated at build time from the command line's own ``--help`` and from",
-             ":data:`randvib.specs.SCHEMA` (``randvib/specs/schema.py``) (nothing here is written twice).", "",
+             ":data:`randvib.specs.SCHEMA` (``randvib/specs/schema.py``; nothing here is",
+             "written twice).", "",
              "The command line", "----------------", ""]
     lines += _literal("$ randvib --help\n" + _help([]))
     for command in commands():

@@ -120,7 +120,8 @@ class KelvinVoigt(ComplexModulus):
 
 
 class WLF:
-    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)`` (Ferry (1980) [ferry1980]).
+    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)``
+    (Ferry (1980) [ferry1980]).
 
     Parameters
     ----------
@@ -200,7 +201,8 @@ class PronySeries(ComplexModulus):
 
     ``E*(omega) = E_inf + sum E_i (i omega a_T tau_i) / (1 + i omega a_T tau_i)``,
 
-    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` (Park & Schapery (1999) [park1999]).
+    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` (Park & Schapery
+    (1999) [park1999]).
 
     Parameters
     ----------
@@ -246,7 +248,8 @@ class PronySeries(ComplexModulus):
 
 
 class SigmoidalMasterCurve(ComplexModulus):
-    """Sigmoidal dynamic-modulus master curve with a time–temperature shift (Witczak & Fonseca (1996) [witczak1996]):
+    """Sigmoidal dynamic-modulus master curve with a time–temperature shift (Witczak &
+    Fonseca (1996) [witczak1996]):
 
     ``log10 |E*| = delta + alpha / (1 + exp(beta - gamma log10 f_r))``, ``f_r = f a_T`` [Hz],
 
@@ -305,12 +308,13 @@ class SigmoidalMasterCurve(ComplexModulus):
 
 
 class PowerLawCreep(ComplexModulus):
-    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)`` (Levenberg (2016) [levenberg2016]).
+    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)``
+    (Levenberg (2016) [levenberg2016]).
 
     The complex modulus is ``1 / D*(omega)`` with ``D*`` of a generalized Kelvin–Voigt
     series fitted to ``D(t)`` (non-negative least squares at collocation times, one
-    retardation time per half decade; Park & Schapery (1999) [park1999]), so it is causal and exact for
-    the fitted series; the fit error is reported in ``fit_error`` (max relative, on D(t)).
+    retardation time per half decade; Park & Schapery (1999) [park1999]), so it is causal and
+    exact for the fitted series; the fit error is reported in ``fit_error`` (max relative, on D(t)).
 
     Parameters
     ----------

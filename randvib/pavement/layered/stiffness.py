@@ -22,6 +22,7 @@ displacements are recovered top down.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -202,12 +203,15 @@ def solve_stack(model, k, Omega) -> StackSolution:
     if np.any(Oa > 0):
         model.require_density()
     n = model.n_layers
-    media, hs = [], []
+    media: list[Any] = []
+    hs: list[Any] = []
     for i, (M, mu, rho) in enumerate(model.lame(Oa)):
         media.append(_Medium(k, M, mu, rho, Oa * Oa))
         hs.append(model.layers[i].thickness if i < model.n_finite else None)
-    Ks, transfer, Z = [None] * n, [None] * n, [None] * n
-    Z_below = None
+    Ks: list[Any] = [None] * n
+    transfer: list[Any] = [None] * n
+    Z: list[Any] = [None] * n
+    Z_below: Any = None
     if not model.bedrock:
         Z_below = Z[n - 1] = _half_space_stiffness(media[-1])
     for i in range(model.n_finite - 1, -1, -1):         # bottom-up condensation
@@ -221,7 +225,9 @@ def solve_stack(model, k, Omega) -> StackSolution:
         Z_below = Z[i]
     zero = np.zeros(k.shape, dtype=complex)
     d = _mv(_inv(Z[0]), (zero, zero + 1.0))             # unit downward traction
-    top, bottom, sig = [None] * n, [None] * n, [None] * n
+    top: list[Any] = [None] * n
+    bottom: list[Any] = [None] * n
+    sig: list[Any] = [None] * n
     for i in range(n):                                     # top-down recovery
         top[i] = d
         if i == model.n_finite:                           # the half-space
