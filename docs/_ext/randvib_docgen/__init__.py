@@ -29,8 +29,12 @@ def _generate(app) -> None:
     out = src / "generated"
     out.mkdir(exist_ok=True)
     _write(out / "api_index.rst", api.index_page())
-    for name, text in api.namespace_pages().items():
+    pages = api.namespace_pages()
+    for name, text in pages.items():
         _write(out / f"{name}.rst", text)
+    # autosummary reads the pages named here (an incremental build's environment does not
+    # know pages that are new in this build yet)
+    app.config.autosummary_generate = [f"generated/{name}.rst" for name in pages]
     stubs = {p.path for p in api.documented() if p.kind != "data"}
     for stale in (out / "api").glob("*.rst"):   # names that left the API
         if stale.stem not in stubs:
@@ -62,7 +66,14 @@ def _write(path: Path, text: str) -> None:
         path.write_text(text, encoding="utf-8")
 
 
+def _always_reread(app, env, added, changed, removed) -> list[str]:
+    """Namespace pages are re-read every build: their autosummary toctrees must see stubs
+    that autosummary wrote in this build (names new to the API)."""
+    return sorted(d for d in env.found_docs if d.startswith("generated/randvib"))
+
+
 def setup(app):
+    app.connect("env-get-outdated", _always_reread)
     app.add_config_value("randvib_lenient_docstrings", [], "env", types=[list])
     app.connect("builder-inited", lenient.install, priority=50)
     app.connect("build-finished", lenient.report)
