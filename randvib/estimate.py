@@ -36,6 +36,20 @@ def default_nperseg(n: int, fraction: int = 8, minimum: int = 16) -> int:
     """The largest power of two not above ``n / fraction`` (at least ``minimum``), capped at
     ``n``: segments short enough for about ``2 fraction - 1`` averages.
 
+    Parameters
+    ----------
+    n : int
+        Number of samples of the record.
+    fraction : int
+        The segment is at most ``n / fraction`` samples long.
+    minimum : int
+        Shortest segment [samples] (unless the record itself is shorter).
+
+    Returns
+    -------
+    int
+        Segment length [samples] for Welch's method.
+
     Examples
     --------
     >>> default_nperseg(100_000), default_nperseg(100), default_nperseg(10)

@@ -29,7 +29,30 @@ __all__ = ["LineSpectrum", "periodic_response"]
 @dataclass(frozen=True)
 class LineSpectrum:
     """Line spectrum: frequencies ``f`` [Hz] and complex amplitudes ``amplitude[n, i]`` of
-    output ``labels[i]`` (e^{+i w t} convention)."""
+    output ``labels[i]`` (e^{+i w t} convention).
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Line frequencies [Hz], shape (nl,).
+    amplitude : numpy.ndarray
+        Complex line amplitudes ``Y_n`` [unit], shape (nl, p): the response is
+        ``sum_n Re(Y_n e^{i 2 pi f_n t})``.
+    labels : tuple of str
+        Output names, one per column.
+    units : tuple of str
+        Output units, one per column.
+
+    Examples
+    --------
+    Two lines, 1 m at 2 Hz and 0.5i m at 4 Hz:
+
+    >>> import numpy as np
+    >>> lines = LineSpectrum(np.array([2.0, 4.0]), np.array([[1.0 + 0j], [0.5j]]), ("y",),
+    ...                      ("m",))
+    >>> lines.variance("y"), round(lines.rms("y"), 4)        # (1 + 0.25) / 2
+    (0.625, 0.7906)
+    """
 
     f: np.ndarray
     amplitude: np.ndarray
@@ -43,20 +66,97 @@ class LineSpectrum:
             raise KeyError(f"label: unknown output {label!r}") from None
 
     def variance(self, label: str) -> float:
-        """Mean square of the periodic response ``sum |Y_n|²/2`` [unit²]."""
+        """Mean square of the periodic response ``sum |Y_n|²/2`` [unit²].
+
+        Parameters
+        ----------
+        label : str
+            Output name.
+
+        Returns
+        -------
+        float
+            Mean square [unit²].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> LineSpectrum(np.array([1.0]), np.array([[2.0 + 0j]]), ("y",), ("m",)).variance("y")
+        2.0
+        """
         return float(np.sum(np.abs(self.amplitude[:, self._i(label)]) ** 2) / 2)
 
     def rms(self, label: str) -> float:
-        """RMS of the periodic response [unit]."""
+        """RMS of the periodic response [unit].
+
+        Parameters
+        ----------
+        label : str
+            Output name.
+
+        Returns
+        -------
+        float
+            ``sqrt(variance(label))`` [unit].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> LineSpectrum(np.array([1.0]), np.array([[2.0 + 0j]]), ("y",), ("m",)).rms("y")
+        1.4142135623730951
+        """
         return float(np.sqrt(self.variance(label)))
 
     def weighted_variance(self, label: str, weights) -> float:
-        """``sum |W(f_n)|² |Y_n|² / 2`` for a frequency weighting ``weights(f)``."""
+        """``sum |W(f_n)|² |Y_n|² / 2`` for a frequency weighting ``weights(f)``.
+
+        Parameters
+        ----------
+        label : str
+            Output name.
+        weights : callable
+            ``W(f)`` [-] at frequencies [Hz], complex or real (e.g.
+            ``lambda f: rv.iso2631.weighting("Wk", f)``).
+
+        Returns
+        -------
+        float
+            Weighted mean square [unit²].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> lines = LineSpectrum(np.array([2.0, 4.0]), np.array([[1.0 + 0j], [0.5j]]), ("y",),
+        ...                      ("m",))
+        >>> lines.weighted_variance("y", lambda f: 2.0 * np.ones_like(f))   # 4 x 0.625
+        2.5
+        """
         w = np.abs(weights(self.f)) ** 2
         return float(np.sum(w * np.abs(self.amplitude[:, self._i(label)]) ** 2) / 2)
 
     def history(self, label: str, t) -> np.ndarray:
-        """The periodic response ``sum Re(Y_n e^{i w_n t})`` at times ``t`` [s]."""
+        """The periodic response ``sum Re(Y_n e^{i w_n t})`` at times ``t`` [s].
+
+        Parameters
+        ----------
+        label : str
+            Output name.
+        t : array_like
+            Times [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            The response [unit] at ``t``, shape of ``t``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> lines = LineSpectrum(np.array([2.0, 4.0]), np.array([[1.0 + 0j], [0.5j]]), ("y",),
+        ...                      ("m",))
+        >>> np.round(lines.history("y", [0.0, 0.125]), 12)      # cos 0, then Re(i) + Re(-0.5i)
+        array([1., 0.])
+        """
         t = np.asarray(t, dtype=float)
         Y = self.amplitude[:, self._i(label)]
         return np.real(np.exp(2j * np.pi * np.outer(t, self.f)) @ Y)
@@ -72,6 +172,46 @@ def periodic_response(vehicle: VehicleModel, joints: Joints, speed: float, *,
     :class:`~randvib.warnings.VarianceTruncationWarning` is raised for outputs whose top 10 %
     of lines still carry more than 1 % of the periodic variance (e.g. tire forces with tire
     damping on sharp-edged joints).
+
+    Parameters
+    ----------
+    vehicle : VehicleModel
+        The vehicle.
+    joints : randvib.road.Joints
+        The periodic joint profile (spacing ``d`` [m], width, depth, shape).
+    speed : float
+        Speed [m/s], > 0.
+    f_max : float, optional
+        Highest line [Hz] (default: as above).
+    outputs : sequence of str, optional
+        Output names (default: all of the vehicle's outputs).
+    numeric : bool, optional
+        Joint Fourier coefficients by quadrature instead of their closed forms.
+    warn : bool
+        Warn when the top lines still carry a meaningful share of the variance.
+
+    Returns
+    -------
+    LineSpectrum
+        Lines ``f_n`` [Hz] and complex amplitudes of each output [unit].
+
+    Raises
+    ------
+    TypeError
+        If ``joints`` is not a :class:`~randvib.road.Joints`.
+    ValueError
+        If ``f_max`` lies below the first line ``v / d``.
+
+    Examples
+    --------
+    A quarter car at 20 m/s over cosine joints every 5 m (lines at 4, 8, 12, ... Hz):
+
+    >>> import randvib as rv
+    >>> joints = rv.road.Joints(d=5.0, width=0.3, depth=0.01, shape="cosine")
+    >>> lines = periodic_response(rv.vehicles.quarter_car(), joints, 20.0,
+    ...                           outputs=["body.accel"])
+    >>> lines.f[:3].tolist(), round(lines.rms("body.accel"), 4)          # [Hz], [m/s²]
+    ([4.0, 8.0, 12.0], 0.3413)
     """
     if not isinstance(joints, Joints):
         raise TypeError(f"joints: must be a randvib.road.Joints, got {joints!r}")

@@ -107,7 +107,28 @@ REFERENCES: dict[str, str] = {
 
 
 def cite(key: str) -> str:
-    """The full citation of ``key`` (``KeyError`` naming the known keys if unknown)."""
+    """The full citation of ``key``.
+
+    Parameters
+    ----------
+    key : str
+        A key of :data:`REFERENCES`, e.g. ``"sun2013"``.
+
+    Returns
+    -------
+    str
+        Authors (year), title, venue.
+
+    Raises
+    ------
+    KeyError
+        Naming the known keys, if ``key`` is not one of them.
+
+    Examples
+    --------
+    >>> cite("iso2631")[:15]
+    'ISO 2631-1:1997'
+    """
     try:
         return REFERENCES[key]
     except KeyError:

@@ -21,6 +21,12 @@ __all__ = ["GridTails", "truncation_message"]
 class GridTails:
     """The tail fits of one frequency grid ``f`` [Hz], for any number of PSDs on it.
 
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Increasing frequency grid [Hz], shape (nf,); the points within a factor 1.5 of each
+        end (at least 4) carry that end's power-law fit.
+
     Examples
     --------
     ``G = f / (1 + (f/3)^4)`` on 0.1–30 Hz: the exact share outside is 0.704 % (scipy quad)
@@ -50,9 +56,37 @@ class GridTails:
             self.ends.append((sel, ok, lx, lxc, float((lxc ** 2).sum()) if ok else 0.0))
 
     def shares(self, G: np.ndarray, total: np.ndarray):
-        """Share of each column's variance outside the grid (k,), and the fitted upper and
-        lower log-log slopes (k,) (NaN where no trend was fitted), for PSDs ``G`` (nf, k)
-        whose variances on the grid are ``total`` (k,)."""
+        """Share of each column's variance outside the grid, and the fitted tail slopes.
+
+        Parameters
+        ----------
+        G : numpy.ndarray
+            One-sided PSDs on the grid, shape (nf, k) [unit²/Hz].
+        total : numpy.ndarray
+            Their variances integrated on the grid, shape (k,) [unit²].
+
+        Returns
+        -------
+        share : numpy.ndarray
+            Share of each variance outside the grid, in [0, 1], shape (k,) (1 when a tail
+            does not integrate).
+        upper, lower : numpy.ndarray
+            Fitted log-log slopes at the top and bottom ends, shape (k,) (NaN where no
+            trend was fitted).
+
+        Examples
+        --------
+        A PSD rising as ``f`` below 5 Hz and decaying as ``f^-3`` above, on 1–20 Hz: the
+        tails ``G(20) 20 / 2 = 0.78`` and ``G(1) 1 / 2 = 0.5`` are 5.4 % of the 23.7 on the
+        grid:
+
+        >>> import numpy as np
+        >>> f = np.geomspace(1.0, 20.0, 200)
+        >>> G = np.where(f < 5.0, f, 5.0 * (f / 5.0) ** -3.0)[:, None]
+        >>> share, up, low = GridTails(f).shares(G, np.array([np.trapezoid(G[:, 0], f)]))
+        >>> round(float(share[0]), 4), round(float(up[0]), 3), round(float(low[0]), 3)
+        (0.054, -3.0, 1.0)
+        """
         f = self.f
         k = G.shape[1]
         tails = np.zeros(k)
@@ -88,7 +122,32 @@ class GridTails:
 
 def truncation_message(label: str, f: np.ndarray, share: float, upper: float,
                        lower: float) -> str:
-    """The warning text for a variance of which ``share`` lies outside the grid ``f``."""
+    """The warning text for a variance of which ``share`` lies outside the grid ``f``.
+
+    Parameters
+    ----------
+    label : str
+        The output the variance belongs to.
+    f : numpy.ndarray
+        The frequency grid [Hz].
+    share : float
+        Share of the variance outside the grid, in [0, 1] (1: a tail that does not
+        integrate).
+    upper, lower : float
+        Fitted log-log slopes at the top and bottom of the grid.
+
+    Returns
+    -------
+    str
+        One sentence naming the output, the grid and the share (or the slope that does not
+        integrate), and what to do.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> truncation_message("body.accel", np.array([0.5, 20.0]), 0.03, -4.0, 1.0)
+    'body.accel: the frequency grid 0.5–20 Hz covers about 97.0 % of its variance (3.0 % lies outside); widen the grid'
+    """
     grid = f"{f[0]:.3g}–{f[-1]:.3g} Hz"
     if share >= 1.0:
         which = "above" if not (upper < -1.0) else "below"

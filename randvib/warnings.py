@@ -25,7 +25,25 @@ _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__)) + os.sep
 
 
 def warn(message: str, category: type[Warning]) -> None:
-    """``warnings.warn(message, category)`` attributed to the first frame outside randvib."""
+    """``warnings.warn(message, category)`` attributed to the first frame outside randvib.
+
+    Parameters
+    ----------
+    message : str
+        The warning text; it names the quantity and the value concerned.
+    category : type of Warning
+        A randvib category (:class:`RandvibWarning` or a subclass), or
+        ``DeprecationWarning``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     warn("grid: 3 points across the 1.2 Hz mode", GridResolutionWarning)
+    >>> caught[0].category.__name__, str(caught[0].message)
+    ('GridResolutionWarning', 'grid: 3 points across the 1.2 Hz mode')
+    """
     here = inspect.currentframe()
     level, frame = 2, (here.f_back if here is not None else None)  # 1: this function, 2: caller
     while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
@@ -35,7 +53,23 @@ def warn(message: str, category: type[Warning]) -> None:
 
 
 def deprecate(message: str) -> None:
-    """A ``DeprecationWarning`` for an old public name, attributed to the user's line."""
+    """A ``DeprecationWarning`` for an old public name, attributed to the user's line.
+
+    Parameters
+    ----------
+    message : str
+        Names the old and the new name; " (the old name goes in a later release)" is
+        appended.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     deprecate("n_l is deprecated; use n_min")
+    >>> str(caught[0].message)
+    'n_l is deprecated; use n_min (the old name goes in a later release)'
+    """
     warn(message + " (the old name goes in a later release)", DeprecationWarning)
 
 
