@@ -45,6 +45,19 @@ class CycleDistribution:
         Weibull shapes ``beta`` of the components.
     method : str
         The spectral method that produced it.
+
+    Examples
+    --------
+    Band-limited white stress noise on 5–10 Hz (σ = 2.24 MPa): the narrowband distribution
+    is one Rayleigh component (Weibull shape 2, scale √2 σ) at the rate ν0 = 7.64 Hz:
+
+    >>> import numpy as np
+    >>> from randvib.fatigue import cycle_distribution
+    >>> f = np.linspace(0.0, 20.0, 2001)
+    >>> psd = np.where((f >= 5.0) & (f <= 10.0), 1e12, 0.0)            # Pa²/Hz
+    >>> d = cycle_distribution(f, psd, "narrowband")
+    >>> round(float(d.rate), 3), d.shapes.tolist(), round(float(d.scales[0]) / 1e6, 4)
+    (7.638, [2.0], 3.1654)
     """
 
     rate: np.ndarray
@@ -54,8 +67,26 @@ class CycleDistribution:
     method: str
 
     def pdf(self, amplitude) -> np.ndarray:
-        """Amplitude PDF ``p(S)`` [1/stress] at amplitudes ``S`` (1-D, >= 0): shape
-        (..., nS)."""
+        """Amplitude PDF ``p(S)`` [1/stress] at amplitudes ``S`` (1-D, >= 0).
+
+        Parameters
+        ----------
+        amplitude : array_like
+            Stress amplitudes [stress], 1-D, finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            The PDF [1/stress], shape (..., nS) (leading axes: designs).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> d = CycleDistribution(np.array(1.0), np.array([1.0]), np.array([2.0]),
+        ...                       np.array([2.0]), "narrowband")       # Rayleigh, scale 2
+        >>> float(d.pdf([2.0])[0])                                      # (2 S / 4) e^{-1}
+        0.36787944117144233
+        """
         S = np.asarray(amplitude, dtype=float)
         if S.ndim != 1 or np.any(~np.isfinite(S)) or np.any(S < 0):
             raise ValueError("amplitude: must be a 1-D array of finite values >= 0, "
@@ -77,6 +108,31 @@ class CycleDistribution:
         correction, whose equivalent amplitude is not proportional to the amplitude, the
         damage integral is evaluated by adaptive quadrature (``scipy.integrate.quad_vec``,
         relative tolerance 1e-10).
+
+        Parameters
+        ----------
+        curve : SNCurve
+            Amplitude-based S–N curve.
+        mean_stress : MeanStress, optional
+            Mean-stress correction of the amplitudes.
+
+        Returns
+        -------
+        numpy.ndarray
+            Damage per second [1/s], shape of :attr:`rate`.
+
+        Examples
+        --------
+        Rayleigh amplitudes of scale √2 σ at rate ν0 on ``N = C S^-k``:
+        ``D = ν0 (√2 σ)^k Γ(1 + k/2) / C``:
+
+        >>> import math
+        >>> import numpy as np
+        >>> d = CycleDistribution(np.array(2.0), np.array([1.0]), np.array([10.0]),
+        ...                       np.array([2.0]), "narrowband")
+        >>> D = float(d.damage_rate(SNCurve(1e9, 3.0)))
+        >>> bool(np.isclose(D, 2.0 * 10.0 ** 3 * math.gamma(2.5) / 1e9, rtol=1e-12))
+        True
         """
         if not isinstance(curve, SNCurve):
             raise TypeError(f"curve: must be an SNCurve, got {curve!r}")

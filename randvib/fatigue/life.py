@@ -51,6 +51,16 @@ class FatigueResult:
         The mean-stress correction applied.
     speed : float or None
         Vehicle speed [m/s] for the distance-based figures.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from randvib.fatigue import fatigue_life
+    >>> f = np.linspace(0.0, 20.0, 2001)
+    >>> psd = np.where((f >= 5.0) & (f <= 10.0), 1e12, 0.0)            # Pa²/Hz
+    >>> res = fatigue_life(f, psd, SNCurve(1e30, 3.0), method="narrowband", speed=20.0)
+    >>> round(float(res.damage_rate) * 1e10, 4), round(float(res.life_hours))   # [1/s], [h]
+    (3.2205, 862522)
     """
 
     damage_rate: float | np.ndarray
@@ -87,7 +97,28 @@ class FatigueResult:
         return 1000.0 * np.asarray(self.damage_rate) / self._need_speed("damage_per_km")
 
     def damage(self, duration: float):
-        """Expected damage accumulated over ``duration`` [s]."""
+        """Expected damage accumulated over ``duration`` [s].
+
+        Parameters
+        ----------
+        duration : float
+            Exposure time [s], > 0.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            ``damage_rate * duration`` [-], one entry per design.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from randvib.fatigue import fatigue_life
+        >>> f = np.linspace(0.0, 20.0, 2001)
+        >>> psd = np.where((f >= 5.0) & (f <= 10.0), 1e12, 0.0)
+        >>> res = fatigue_life(f, psd, SNCurve(1e30, 3.0), method="narrowband")
+        >>> round(float(res.damage(3600.0)) * 1e6, 4)                   # one hour
+        1.1594
+        """
         return np.asarray(self.damage_rate) * check_positive("duration", duration)
 
 

@@ -109,7 +109,25 @@ class MeanStress:
         return 1.0 / (1.0 - r) if self.method == "goodman" else 1.0 / (1.0 - r * r)
 
     def equivalent_amplitude(self, amplitude) -> np.ndarray:
-        """Equivalent fully reversed amplitude ``S_ar`` [stress] of amplitudes ``S_a``."""
+        """Equivalent fully reversed amplitude ``S_ar`` [stress] of amplitudes ``S_a``.
+
+        Parameters
+        ----------
+        amplitude : array_like
+            Stress amplitudes ``S_a`` [stress], finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``S_ar`` [stress], shape of ``amplitude``.
+
+        Examples
+        --------
+        Goodman with a mean of 100 and an ultimate strength of 400 (factor 4/3):
+
+        >>> MeanStress(100.0, "goodman", ultimate=400.0).equivalent_amplitude([30.0, 60.0])
+        array([40., 80.])
+        """
         Sa = np.asarray(amplitude, dtype=float)
         if np.any(~np.isfinite(Sa)) or np.any(Sa < 0):
             raise ValueError(f"amplitude: must be finite and >= 0, got {amplitude!r}")
@@ -124,6 +142,24 @@ def equivalent_amplitude(amplitude, mean: float, method: str = "goodman", *,
 
     Shorthand for ``MeanStress(mean, method, ultimate, gamma).equivalent_amplitude(amplitude)``;
     see :class:`MeanStress` for the formulas and references.
+
+    Parameters
+    ----------
+    amplitude : array_like
+        Stress amplitudes [stress], >= 0.
+    mean : float
+        Mean stress [stress] (tension +).
+    method : str
+        ``"goodman"``, ``"gerber"`` or ``"walker"``.
+    ultimate : float, optional
+        Ultimate tensile strength [stress] (Goodman, Gerber).
+    gamma : float, optional
+        Walker exponent in (0, 1] (default 0.5).
+
+    Returns
+    -------
+    numpy.ndarray
+        Equivalent fully reversed amplitudes [stress].
 
     Examples
     --------

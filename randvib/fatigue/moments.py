@@ -35,6 +35,16 @@ class SpectralMoments:
     ----------
     m0, m1, m2, m4 : ndarray, shape (...)
         ``lambda_i`` [stress² (rad/s)^i]; ``m0`` is the variance.
+
+    Examples
+    --------
+    Band-limited white noise on 5–10 Hz, by :func:`spectral_moments`:
+
+    >>> import numpy as np
+    >>> f = np.linspace(0.0, 20.0, 2001)
+    >>> m = spectral_moments(f, np.where((f >= 5.0) & (f <= 10.0), 1e12, 0.0))  # Pa²/Hz
+    >>> round(float(m.sigma) / 1e6, 4), round(float(m.nu0), 4), round(float(m.alpha2), 4)
+    (2.2383, 7.6382, 0.9369)
     """
 
     m0: np.ndarray
@@ -69,7 +79,22 @@ class SpectralMoments:
         return _ratio(self.m2, np.sqrt(self.m0 * self.m4))
 
     def as_dict(self) -> dict[str, np.ndarray]:
-        """``{"m0", "m1", "m2", "m4", "nu0", "nu_p", "alpha1", "alpha2"}``."""
+        """The moments and the quantities built on them, by name.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            ``"m0", "m1", "m2", "m4"`` [stress² (rad/s)^i], ``"nu0", "nu_p"`` [1/s],
+            ``"alpha1", "alpha2"`` [-].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> f = np.linspace(0.0, 20.0, 2001)
+        >>> m = spectral_moments(f, np.where((f >= 5.0) & (f <= 10.0), 1.0, 0.0))
+        >>> sorted(m.as_dict())
+        ['alpha1', 'alpha2', 'm0', 'm1', 'm2', 'm4', 'nu0', 'nu_p']
+        """
         return {"m0": self.m0, "m1": self.m1, "m2": self.m2, "m4": self.m4, "nu0": self.nu0,
                 "nu_p": self.nu_p, "alpha1": self.alpha1, "alpha2": self.alpha2}
 

@@ -98,6 +98,16 @@ class SNCurve:
             Knee and cut-off given as ranges [stress] (halved here).
         k2 : float, optional
             Inverse slope below the knee.
+
+        Returns
+        -------
+        SNCurve
+            The same curve in amplitudes: ``C = C_range / 2^k``, knee and endurance halved.
+
+        Examples
+        --------
+        >>> SNCurve.from_range(1e12, 3.0).C          # 1e12 / 2³
+        125000000000.0
         """
         C_range = check_positive("C_range", C_range)
         k = check_positive("k", k)
@@ -124,6 +134,11 @@ class SNCurve:
             Life at the knee (e.g. 5e6); ``k2`` then applies below it.
         cutoff_cycles : float, optional
             Life at the cut-off (endurance) amplitude on the last segment (e.g. 1e8).
+
+        Returns
+        -------
+        SNCurve
+            The amplitude-based curve.
 
         Examples
         --------
@@ -156,7 +171,18 @@ class SNCurve:
     # ------------------------------------------------------------------ evaluation
     def segments(self) -> tuple[tuple[float, float, float, float], ...]:
         """The curve as ``(S_low, S_high, C_i, k_i)`` pieces with ``N = C_i S^-k_i`` on
-        ``S_low <= S < S_high`` [stress]; amplitudes below the first ``S_low`` do no damage."""
+        ``S_low <= S < S_high`` [stress]; amplitudes below the first ``S_low`` do no damage.
+
+        Returns
+        -------
+        tuple of (float, float, float, float)
+            One piece per segment, from the lowest amplitudes up.
+
+        Examples
+        --------
+        >>> SNCurve(2e12, 3.0).segments()
+        ((0.0, inf, 2000000000000.0, 3.0),)
+        """
         if self.knee is None:
             return ((self.endurance, np.inf, self.C, self.k),)
         C2 = self.C * self.knee ** (self.k2 - self.k)
@@ -164,7 +190,23 @@ class SNCurve:
 
     def cycles(self, amplitude) -> np.ndarray:
         """Cycles to failure ``N(S)`` for stress amplitudes ``S`` [stress] (inf below the
-        endurance limit)."""
+        endurance limit).
+
+        Parameters
+        ----------
+        amplitude : array_like
+            Stress amplitudes [stress], finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Cycles to failure [-], shape of ``amplitude``.
+
+        Examples
+        --------
+        >>> float(SNCurve(2e12, 3.0).cycles(100.0))      # 2e12 / 100³
+        2000000.0
+        """
         S = np.asarray(amplitude, dtype=float)
         if np.any(~np.isfinite(S)) or np.any(S < 0):
             raise ValueError(f"amplitude: must be finite and >= 0, got {amplitude!r}")
@@ -174,7 +216,23 @@ class SNCurve:
 
     def damage_per_cycle(self, amplitude) -> np.ndarray:
         """Miner damage ``1/N(S)`` of one cycle of amplitude ``S`` [stress] (0 below the
-        endurance limit)."""
+        endurance limit).
+
+        Parameters
+        ----------
+        amplitude : array_like
+            Stress amplitudes [stress].
+
+        Returns
+        -------
+        numpy.ndarray
+            Damage per cycle [-], shape of ``amplitude``.
+
+        Examples
+        --------
+        >>> float(SNCurve(2e12, 3.0).damage_per_cycle(100.0))
+        5e-07
+        """
         S = np.asarray(amplitude, dtype=float)
         out = np.zeros_like(S)
         for lo, hi, C, k in self.segments():
@@ -185,7 +243,23 @@ class SNCurve:
     def scaled(self, factor: float) -> SNCurve:
         """The curve in terms of ``S' = S / factor``: a cycle of amplitude ``S'`` does the
         damage the original curve gives at ``factor * S'`` (used by linear mean-stress
-        corrections)."""
+        corrections).
+
+        Parameters
+        ----------
+        factor : float
+            Amplitude factor, > 0.
+
+        Returns
+        -------
+        SNCurve
+            ``C / factor^k``, knee and endurance divided by ``factor``.
+
+        Examples
+        --------
+        >>> SNCurve(2e12, 3.0).scaled(2.0).C
+        250000000000.0
+        """
         g = check_positive("factor", factor)
         knee = None if self.knee is None else self.knee / g
         return SNCurve(self.C / g ** self.k, self.k, knee=knee, k2=self.k2,
