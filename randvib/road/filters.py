@@ -78,6 +78,29 @@ def moving_average_gain(wavelength, dx: float, base_length: float) -> np.ndarray
 
     ``|H| = |sin(pi k dx / lambda) / (k sin(pi dx / lambda))|`` with ``k`` the window's odd
     sample count: 1 for long wavelengths, 0 at ``lambda = k dx / m`` (m = 1, 2, ...).
+
+    Parameters
+    ----------
+    wavelength : array_like
+        Wavelengths [m], > 0.
+    dx : float
+        Sample spacing [m].
+    base_length : float
+        Base length of the average [m] (the window has the odd sample count nearest to
+        ``base_length / dx``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Gain [-], shape of ``wavelength``.
+
+    Examples
+    --------
+    A 0.3 m average (3 samples at 0.1 m) passes long waves and removes the 0.3 m wave:
+
+    >>> g = moving_average_gain([1e4, 0.3], 0.1, 0.3)
+    >>> round(float(g[0]), 6), round(float(g[1]), 12)
+    (1.0, 0.0)
     """
     lam = check_finite_array("wavelength", wavelength)
     k = _window(check_positive("dx", dx), check_positive("base_length", base_length))
@@ -130,6 +153,11 @@ def high_pass(heights, dx: float, cutoff_wavelength: float, *, order: int = 2,
     zero_phase : bool
         Forward–backward filtering (default) or a single causal pass.
 
+    Returns
+    -------
+    numpy.ndarray
+        The filtered elevations [m], shape of ``heights``.
+
     Examples
     --------
     A 100 m high-pass removes a grade and keeps a 2 m wave:
@@ -151,6 +179,24 @@ def low_pass(heights, dx: float, cutoff_wavelength: float, *, order: int = 2,
     Same design and options as :func:`high_pass`; wavelengths much longer than the cut-off
     pass unchanged; the gain is :func:`butterworth_gain` with ``kind="lowpass"``.
 
+    Parameters
+    ----------
+    heights : array_like, shape (nx,) or (tracks, nx)
+        Elevations [m] sampled every ``dx`` [m].
+    dx : float
+        Sample spacing [m].
+    cutoff_wavelength : float
+        Cut-off wavelength [m] (> 2 dx).
+    order : int
+        Butterworth order.
+    zero_phase : bool
+        Forward–backward filtering (default) or a single causal pass.
+
+    Returns
+    -------
+    numpy.ndarray
+        The filtered elevations [m], shape of ``heights``.
+
     Examples
     --------
     >>> import numpy as np
@@ -171,6 +217,26 @@ def butterworth_gain(wavelength, dx: float, cutoff_wavelength: float, *, kind: s
     ``r = tan(pi dx / lambda) / tan(pi dx / lambda_c)``,
     ``|H|² = 1 / (1 + r^(-2N))`` (high-pass) or ``1 / (1 + r^(2N))`` (low-pass); the
     zero-phase (forward–backward) gain is ``|H|²``.
+
+    Parameters
+    ----------
+    wavelength : array_like
+        Wavelengths [m], >= 2 dx.
+    dx : float
+        Sample spacing [m].
+    cutoff_wavelength : float
+        Cut-off wavelength [m].
+    kind : str
+        ``"highpass"`` or ``"lowpass"``.
+    order : int
+        Butterworth order.
+    zero_phase : bool
+        The gain of forward–backward filtering (``|H|²``) or of one pass (``|H|``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Gain [-], shape of ``wavelength``.
 
     Examples
     --------

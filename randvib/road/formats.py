@@ -203,6 +203,42 @@ def write_profile_csv(path, profile: Profile, *, units: str = "mm", distance_uni
     Heights are written in ``units`` (default mm) and distances in ``distance_units`` with 10
     significant digits; ``names`` label the tracks (default ``elevation`` or
     ``left``/``right``). Returns the path. Read back with :func:`read_profile_csv`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        File to write (replaced if it exists).
+    profile : Profile
+        The profile (one or more tracks).
+    units : str
+        Unit of the heights in the file (``m``, ``mm``, ``in``, ...).
+    distance_units : str
+        Unit of the distances in the file.
+    names : sequence of str, optional
+        Column names of the tracks.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    ValueError
+        For an unknown unit or a wrong number of names.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.05, n_max=2.0), 20.0, 0.25,
+    ...                           rng=1)
+    >>> path = write_profile_csv(pathlib.Path(tempfile.mkdtemp()) / "p.csv", prof)
+    >>> path.read_text().splitlines()[0]
+    'distance [m],elevation [mm]'
+    >>> bool(np.allclose(read_profile_csv(path).heights, prof.heights, rtol=1e-9, atol=1e-12))
+    True
     """
     path = Path(path)
     hs, xs = _unit_factor(units, "units"), _unit_factor(distance_units, "distance_units")
@@ -338,6 +374,42 @@ def write_erd(path, profile: Profile, *, units: str = "mm", title: str = "randvi
 
     The first sample's position goes to the ``XSTART`` keyword when it is not 0. Returns the
     path. Read back with :func:`read_erd`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        File to write (replaced if it exists).
+    profile : Profile
+        The profile (one or two tracks).
+    units : str
+        Unit of the heights in the file (``UNITSNAM``).
+    title : str
+        The file's ``TITLE``.
+    names : sequence of str, optional
+        Short channel names (``SHORTNAM``, 8 characters each).
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    ValueError
+        For an unknown unit or a wrong number of names.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.05, n_max=2.0), 20.0, 0.25,
+    ...                           rng=1)
+    >>> path = write_erd(pathlib.Path(tempfile.mkdtemp()) / "p.erd", prof)
+    >>> path.read_text(encoding="latin-1").splitlines()[0]
+    'ERDFILEV2.00'
+    >>> bool(np.allclose(read_erd(path).heights, prof.heights, rtol=1e-9, atol=1e-12))
+    True
     """
     path = Path(path)
     f = _unit_factor(units, "units")

@@ -130,7 +130,23 @@ class GoldenCarRun:
         self._total = 0.0
 
     def push(self, heights) -> None:
-        """Feed the next chunk of heights [m]."""
+        """Feed the next chunk of heights [m].
+
+        Parameters
+        ----------
+        heights : array_like
+            The next consecutive samples [m], ``dx`` apart (1-D; any length).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> y = 0.002 * np.sin(2 * np.pi * np.arange(0.0, 300.0, 0.1) / 8.0)
+        >>> run = GoldenCarRun(0.1)
+        >>> run.push(y[:1000])
+        >>> run.push(y[1000:])
+        >>> bool(np.isclose(run.result(), iri(y, 0.1), rtol=1e-12))
+        True
+        """
         y = check_finite_array("heights", np.atleast_1d(heights), ndim=1)
         self._n_raw += y.size
         self._pending = np.concatenate([self._pending, y])
@@ -184,7 +200,26 @@ class GoldenCarRun:
             self._counts += np.bincount(idx[keep], weights=share[keep], minlength=size)
 
     def result(self):
-        """The single IRI [m/km] (``segment_length=None``) or the :class:`SegmentIRI`."""
+        """The single IRI [m/km] (``segment_length=None``) or the :class:`SegmentIRI`.
+
+        Returns
+        -------
+        float or SegmentIRI
+            IRI [m/km] of everything pushed, or per segment with the overall value.
+
+        Raises
+        ------
+        ValueError
+            If the profile pushed is not longer than the 11 m initialisation length.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> run = GoldenCarRun(0.1)
+        >>> run.push(0.002 * np.sin(2 * np.pi * np.arange(0.0, 300.0, 0.1) / 8.0))
+        >>> round(run.result(), 4)                           # m/km
+        1.1751
+        """
         length = (self._n_raw - 1) * self.dx
         if length <= INITIALISATION_LENGTH:
             raise ValueError(f"heights: IRI needs a profile longer than 11 m, got {length:.6g} m")
@@ -277,6 +312,22 @@ def mri(left, right, dx: float | None = None, segment_length: float | None = Non
     Same arguments as :func:`iri` with the two tracks' heights [m]; per segment when
     ``segment_length`` is given (``overall`` is then the MRI of the whole profile).
 
+    Parameters
+    ----------
+    left, right : array_like
+        Elevations of the two wheel paths [m], same shape.
+    dx : float, optional
+        Sample spacing [m] (or give the positions ``x``).
+    segment_length : float, optional
+        Reporting segment length [m].
+    x : array_like, optional
+        Sample positions [m] of an irregularly sampled profile.
+
+    Returns
+    -------
+    float or SegmentIRI
+        The index [m/km], or per segment (with ``overall``) when ``segment_length`` is given.
+
     Examples
     --------
     >>> import numpy as np
@@ -300,7 +351,23 @@ def hri(left, right, dx: float | None = None, segment_length: float | None = Non
 
     Sayers (1989): the golden car run over ``(left + right) / 2`` — a half car whose axle
     averages the two wheel paths, so that roll (the difference) is ignored. Because the
-    filter is linear, ``HRI <= MRI`` always. Arguments as :func:`mri`.
+    filter is linear, ``HRI <= MRI`` always.
+
+    Parameters
+    ----------
+    left, right : array_like
+        Elevations of the two wheel paths [m], same shape.
+    dx : float, optional
+        Sample spacing [m] (or give the positions ``x``).
+    segment_length : float, optional
+        Reporting segment length [m].
+    x : array_like, optional
+        Sample positions [m] of an irregularly sampled profile.
+
+    Returns
+    -------
+    float or SegmentIRI
+        The index [m/km], or per segment (with ``overall``) when ``segment_length`` is given.
 
     Examples
     --------

@@ -108,6 +108,28 @@ class SegmentIRI:
 
     ``iri`` in m/km; ``overall`` is the IRI of the whole run. The last segment is shorter
     than ``segment_length`` when the profile does not end on a segment boundary.
+
+    Parameters
+    ----------
+    start, end : numpy.ndarray
+        Segment limits [m], shape (nseg,).
+    iri : numpy.ndarray
+        IRI of each segment [m/km], shape (nseg,).
+    overall : float
+        IRI of the whole run [m/km].
+    segment_length : float
+        The nominal segment length [m].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from randvib.road import iri
+    >>> y = 0.002 * np.sin(2 * np.pi * np.arange(0.0, 250.0, 0.1) / 8.0)
+    >>> seg = iri(y, 0.1, 100.0)
+    >>> len(seg), seg.start.tolist(), np.round(seg.length, 1).tolist()
+    (3, [0.0, 100.0, 200.0], [100.0, 100.0, 49.9])
+    >>> np.round(seg.iri, 4).tolist(), round(seg.overall, 4)          # m/km
+    ([1.1735, 1.1763, 1.1695], 1.1738)
     """
 
     start: np.ndarray

@@ -40,6 +40,23 @@ class RideNumber:
 
     ``profile_index`` has one row per track (one value, or one per segment); ``rn`` is a
     float, or an array per segment with ``start``/``end`` [m].
+
+    Parameters
+    ----------
+    rn : float or numpy.ndarray
+        Ride Number [-], ``5 exp(-160 PI)``.
+    profile_index : numpy.ndarray
+        Profile index PI of each track [m/m] (per segment: shape (tracks, nseg)).
+    start, end : numpy.ndarray, optional
+        Segment limits [m] when computed per segment.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> y = 0.002 * np.sin(2 * np.pi * np.arange(0.0, 300.0, 0.1) / 8.0)
+    >>> res = ride_number(y, 0.1)
+    >>> round(res.rn, 3), bool(np.isclose(res.rn, 5 * np.exp(-160 * res.profile_index[0])))
+    (4.141, True)
     """
 
     rn: float | np.ndarray
@@ -100,7 +117,24 @@ def ride_number(heights, dx: float | None = None, segment_length: float | None =
 @dataclass(frozen=True)
 class Exceedance:
     """A stretch where the continuous IRI exceeds the threshold: ``[start, end]`` [m],
-    its ``length`` [m] and the ``peak`` continuous IRI [m/km] in it."""
+    its ``length`` [m] and the ``peak`` continuous IRI [m/km] in it.
+
+    Parameters
+    ----------
+    start, end : float
+        Limits of the stretch [m].
+    length : float
+        ``end - start`` [m].
+    peak : float
+        Highest continuous IRI in the stretch [m/km].
+
+    Examples
+    --------
+    See :class:`LocalizedRoughness`.
+
+    >>> Exceedance(10.0, 12.5, 2.5, 4.2).length
+    2.5
+    """
 
     start: float
     end: float
@@ -111,7 +145,33 @@ class Exceedance:
 @dataclass(frozen=True)
 class LocalizedRoughness:
     """Continuous IRI [m/km] at ``position`` [m] (centre of each base length) and the
-    stretches where it exceeds ``threshold`` [m/km]."""
+    stretches where it exceeds ``threshold`` [m/km].
+
+    Parameters
+    ----------
+    position : numpy.ndarray
+        Centres of the base-length windows [m].
+    iri : numpy.ndarray
+        Continuous IRI at ``position`` [m/km].
+    base_length : float
+        Window length [m].
+    threshold : float
+        The threshold [m/km].
+    exceedances : tuple of Exceedance
+        The stretches above the threshold, in order.
+
+    Examples
+    --------
+    A smooth road with a 20 m rough patch at 140–160 m:
+
+    >>> import numpy as np
+    >>> x = np.arange(0.0, 300.0, 0.1)
+    >>> y = 2e-4 * np.sin(2 * np.pi * x / 8.0) + np.where((x > 140) & (x < 160),
+    ...                                                   0.01 * np.sin(2 * np.pi * x / 4.0), 0)
+    >>> scan = localized_roughness(y, 0.1, threshold=3.0)
+    >>> [(e.start, e.end) for e in scan.exceedances], round(scan.total_length, 1)
+    ([(138.4, 163.3)], 24.9)
+    """
 
     position: np.ndarray
     iri: np.ndarray

@@ -55,6 +55,21 @@ class WheelInputs:
         given profile).
     n_band : tuple of float
         Spatial-frequency band the inputs hold [cycles/m].
+
+    Examples
+    --------
+    Two wheels 2.6 m apart on one track at 20 m/s: the rear wheel sees the front wheel's
+    road 0.13 s (13 steps) later — the wheelbase delay:
+
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.05, n_max=2.0)
+    >>> inp = rv.road.wheel_inputs(road, [("F", 1.2, 0.0), ("R", -1.4, 0.0)], 20.0, 1000,
+    ...                            0.01, rng=1)
+    >>> inp.heights.shape, inp.wheel_names
+    ((1000, 2), ('F', 'R'))
+    >>> bool(np.allclose(inp.heights[13:, 1], inp.heights[:-13, 0], atol=1e-12))
+    True
     """
 
     heights: np.ndarray
