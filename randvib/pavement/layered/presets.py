@@ -46,6 +46,11 @@ def heavy_vehicle_paper_structure(loss_factor: float = 0.05, footprint=0.15,
     footprint : float or footprint
         Tire footprint for moving loads (radius [m] or a footprint object).
 
+    Returns
+    -------
+    LayeredPavement
+        Seven bonded layers on bedrock.
+
     References
     ----------
     The heavy vehicle–pavement paper [elevendof], Appendix B, Table A2.
@@ -93,6 +98,11 @@ def three_layer_asphalt(viscoelastic: bool = False, soil_loss_factor: float = 0.
         Hysteretic loss factor of the elastic asphalt [-] (not used if viscoelastic).
     footprint : float or footprint
         Tire footprint for moving loads.
+
+    Returns
+    -------
+    LayeredPavement
+        Asphalt and base on a subgrade half-space.
 
     References
     ----------

@@ -43,6 +43,29 @@ class StaticResponse:
     Deflection and radial displacement [m] (deflection downward +, ``u_r`` outward +);
     strains [-] and stresses [Pa], tension positive; radial ``_r``, tangential ``_t``,
     vertical ``_z``. At an interface depth the values are those of the layer above.
+
+    Parameters
+    ----------
+    r, z : numpy.ndarray
+        Radial distances and depths of the grid [m].
+    deflection, displacement_r : numpy.ndarray
+        Vertical (downward +) and radial (outward +) displacement [m].
+    strain_r, strain_t, strain_z : numpy.ndarray
+        Radial, tangential and vertical strain [-], tension +.
+    stress_r, stress_t, stress_z : numpy.ndarray
+        Radial, tangential and vertical stress [Pa], tension +.
+    pressure, radius : float
+        The load: contact pressure [Pa] and radius [m].
+
+    Examples
+    --------
+    Under the centre of a load on a half-space the vertical stress at the surface is the
+    contact pressure (compression):
+
+    >>> hs = LayeredPavement([Layer(100e6, 0.35)])
+    >>> res = static_response(hs, 700e3, 0.15, [0.0], [0.0, 0.3])
+    >>> res.deflection.shape, round(float(res.stress_z[0, 0]) / 700e3, 4)
+    ((2, 1), -1.0)
     """
 
     r: np.ndarray
