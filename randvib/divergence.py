@@ -78,13 +78,35 @@ class EndBehaviour:
         ``{"low"/"high": (B, p)}`` effective FRF orders ``k`` (for the messages).
     slopes : dict
         ``{"low"/"high": s}`` the road's tail slopes.
+
+    Examples
+    --------
+    An output with ``G_y ~ f^-1`` at the top does not integrate (its variance is infinite);
+    ``f^-4`` does, and so does ``f^0`` at the bottom:
+
+    >>> import numpy as np
+    >>> ends = EndBehaviour(np.array([[0.0, -2.0]]), np.array([[-4.0, -1.0]]), {}, {})
+    >>> ends.diverging().tolist()
+    [[False, True]]
     """
 
     def __init__(self, low, high, orders, slopes):
         self.low, self.high, self.orders, self.slopes = low, high, orders, slopes
 
     def diverging(self) -> np.ndarray:
-        """Boolean (B, p): the variance is infinite at one end."""
+        """Boolean (B, p): the variance is infinite at one end.
+
+        Returns
+        -------
+        numpy.ndarray
+            True where ``high >= -1`` or ``low <= -1`` (the PSD does not integrate there).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> EndBehaviour(np.array([[-1.0]]), np.array([[-3.0]]), {}, {}).diverging().tolist()
+        [[True]]
+        """
         with np.errstate(invalid="ignore"):
             return (self.high >= -1.0 - 1e-9) | (self.low <= -1.0 + 1e-9)
 
@@ -244,6 +266,33 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
 
     The road seen at ``speed`` has content in ``[n_min v, n_max v]`` [Hz]; a grid outside
     that band would make every response exactly 0.
+
+    Parameters
+    ----------
+    road : RoadPSD
+        The road model.
+    f : numpy.ndarray
+        The frequency grid [Hz].
+    speed : float
+        Speed [m/s].
+    min_points : int
+        Fewest grid points required inside the road's band.
+
+    Raises
+    ------
+    ValueError
+        If the grid has fewer than ``min_points`` points in the road's band.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)     # 0.22–56.6 Hz at 20 m/s
+    >>> check_input_coverage(road, np.geomspace(0.5, 50.0, 100), 20.0)     # fine
+    >>> check_input_coverage(road, np.geomspace(100.0, 200.0, 10), 20.0)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: f: the grid 100–200 Hz lies outside the road's band 0.22–56.6 Hz at 20 m/s ...
     """
     lo, hi = road.band_limits()
     if lo is None and hi is None:

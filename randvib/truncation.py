@@ -145,8 +145,10 @@ def truncation_message(label: str, f: np.ndarray, share: float, upper: float,
     Examples
     --------
     >>> import numpy as np
-    >>> truncation_message("body.accel", np.array([0.5, 20.0]), 0.03, -4.0, 1.0)
-    'body.accel: the frequency grid 0.5–20 Hz covers about 97.0 % of its variance (3.0 % lies outside); widen the grid'
+    >>> print(truncation_message("body.accel", np.array([0.5, 20.0]), 0.03, -4.0, 1.0))
+    ... # doctest: +NORMALIZE_WHITESPACE
+    body.accel: the frequency grid 0.5–20 Hz covers about 97.0 % of its variance
+    (3.0 % lies outside); widen the grid
     """
     grid = f"{f[0]:.3g}–{f[-1]:.3g} Hz"
     if share >= 1.0:
