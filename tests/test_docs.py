@@ -3,6 +3,7 @@ pages generated from the code (API, spec, validation, bibliography), the guide's
 the docstring completeness of the public API (strict, but for the allowlist below)."""
 
 import importlib.util
+import os
 import re
 import shutil
 import subprocess
@@ -222,11 +223,16 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 
 @pytest.fixture(scope="module")
 def html(tmp_path_factory):
+    """The built site: ``RANDVIB_DOCS_HTML`` when CI has just built it with the README's
+    command (``.ci/run``), else a fresh ``python -m sphinx -W`` build here."""
+    prebuilt = os.environ.get("RANDVIB_DOCS_HTML")
+    if prebuilt:
+        assert (Path(prebuilt) / "index.html").exists(), f"RANDVIB_DOCS_HTML={prebuilt}: no site"
+        return Path(prebuilt)
     if importlib.util.find_spec("sphinx") is None or importlib.util.find_spec("myst_nb") is None:
         pytest.skip('sphinx/myst-nb not installed (pip install -e ".[docs]")')
     out = tmp_path_factory.mktemp("html")
-    env = {**__import__("os").environ, "RANDVIB_DOCS_OFFLINE": "1",
-           "RANDVIB_DOCS_EXECUTE": "off"}
+    env = {**os.environ, "RANDVIB_DOCS_OFFLINE": "1", "RANDVIB_DOCS_EXECUTE": "off"}
     run = subprocess.run([sys.executable, "-m", "sphinx", "-W", "-q", "-b", "html",
                           "-d", str(out / ".doctrees"), str(DOCS), str(out)],
                          capture_output=True, text=True, env=env, timeout=900)
