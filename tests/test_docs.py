@@ -63,6 +63,7 @@ ALLOWLIST = {
     "randvib.road.excitation": 3,
     "randvib.road.joints": 6,
     "randvib.road.measured": 5,
+    "randvib.road.profile_analysis": 2,
     "randvib.road.profile": 8,
     "randvib.road.psd": 13,
     "randvib.road.psd_forms": 8,
