@@ -100,7 +100,8 @@ html_theme = "alabaster"
 html_title = f"randvib {release}"
 html_theme_options = {"description": "Random vibration of vehicles on rough roads",
                       "fixed_sidebar": True, "page_width": "1200px", "sidebar_width": "260px"}
-html_static_path: list[str] = []
+html_static_path = ["_static"]
+html_css_files = ["randvib.css"]
 
 # ---- docstrings of modules other work is still changing: their reST warnings are listed at
 # the end of the build but do not fail -W (TODO: fix them and empty this list)

@@ -14,9 +14,7 @@ faster than one broadcast ``csd`` call, with the same result to round-off.
 
 References
 ----------
-P. D. Welch (1967), "The use of fast Fourier transform for the estimation of power spectra: a
-method based on time averaging over short, modified periodograms", IEEE Transactions on Audio
-and Electroacoustics 15(2):70–73 [welch1967].
+Welch (1967) [welch1967].
 """
 
 from __future__ import annotations

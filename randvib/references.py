@@ -79,6 +79,42 @@ REFERENCES: dict[str, str] = {
                      'stresses", Journal of the Structural Division (ASCE) 106(7):1593–1607.',
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
                  "Hall.",
+    # ---- fatigue
+    "basquin1910": 'O. H. Basquin (1910), "The exponential law of endurance tests", '
+                   "Proceedings of the ASTM 10:625–630.",
+    "bendat1964": 'J. S. Bendat (1964), "Probability functions for random responses", NASA '
+                  "CR-33.",
+    "zorman2023": 'A. Zorman, J. Slavič, M. Boltežar (2023), "Vibration fatigue by spectral '
+                  'methods — a review with open-source support", Mechanical Systems and Signal '
+                  "Processing 190:110149 (the FLife package).",
+    "goodman1899": "J. Goodman (1899), Mechanics Applied to Engineering, Longmans, London.",
+    "gerber1874": 'W. Gerber (1874), "Bestimmung der zulässigen Spannungen in '
+                  'Eisenconstructionen", Zeitschrift des Bayerischen Architekten- und '
+                  "Ingenieur-Vereins 6:101–110.",
+    "walker1970": 'K. Walker (1970), "The effect of stress ratio during crack propagation and '
+                  'fatigue for 2024-T3 and 7075-T6 aluminum", ASTM STP 462, 1–14.',
+    "dowling2009": 'N. E. Dowling, C. A. Calhoun, A. Arcari (2009), "Mean stress effects in '
+                   'stress-life fatigue and the Walker equation", Fatigue & Fracture of '
+                   "Engineering Materials & Structures 32(3):163–179.",
+    # ---- road profiles and roughness indices
+    "sayers1989": 'M. W. Sayers (1989), "Two quarter-car models for defining road roughness: '
+                  'IRI and HRI", Transportation Research Record 1215:165–172.',
+    "sayers1996": 'M. W. Sayers, S. M. Karamihas (1996), "Estimation of rideability by '
+                  'analyzing longitudinal road profile", Transportation Research Record '
+                  "1536:110–116.",
+    "percival1993": "D. B. Percival, A. T. Walden (1993), Spectral Analysis for Physical "
+                    "Applications, Cambridge University Press.",
+    "shinozuka1991": 'M. Shinozuka, G. Deodatis (1991), "Simulation of stochastic processes by '
+                     'spectral representation", Applied Mechanics Reviews 44(4):191–204.',
+    # ---- pavement damage
+    "asphaltinstitute1982": "The Asphalt Institute (1982), Research and Development of the "
+                            "Asphalt Institute's Thickness Design Manual (MS-1), 9th ed., "
+                            "Research Report 82-2.",
+    "claussen1977": 'A. I. M. Claussen, J. M. Edwards, P. Sommer, P. Ugé (1977), "Asphalt '
+                    'pavement design — the Shell method", Proceedings of the 4th International '
+                    "Conference on the Structural Design of Asphalt Pavements, Ann Arbor, 39–74.",
+    "winkelbauer2012": 'A. Winkelbauer (2012), "Moments and absolute moments of the normal '
+                       'distribution", arXiv:1209.4340.',
     # ---- layered (visco)elastic pavements
     "rayleigh1885": 'Lord Rayleigh (1885), "On waves propagated along the plane surface of an '
                     'elastic solid", Proceedings of the London Mathematical Society 17:4–11.',

@@ -45,13 +45,8 @@ class MeanStress:
 
     References
     ----------
-    J. Goodman (1899), *Mechanics Applied to Engineering*, Longmans, London.
-    W. Gerber (1874), "Bestimmung der zulässigen Spannungen in Eisenconstructionen",
-    Z. Bayer. Archit. Ing.-Ver. 6:101–110.
-    K. Walker (1970), "The effect of stress ratio during crack propagation and fatigue for
-    2024-T3 and 7075-T6 aluminum", ASTM STP 462, 1–14.
-    N. E. Dowling, C. A. Calhoun, A. Arcari (2009), "Mean stress effects in stress-life fatigue
-    and the Walker equation", Fatigue Fract. Eng. Mater. Struct. 32(3):163–179.
+    Goodman (1899) [goodman1899]; Gerber (1874) [gerber1874]; Walker (1970) [walker1970];
+    Dowling, Calhoun & Arcari (2009) [dowling2009].
 
     Examples
     --------

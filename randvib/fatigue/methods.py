@@ -24,19 +24,13 @@ limit for every method; a vanishing PSD gives zero cycles.
 
 References
 ----------
-S. O. Rice (1944–45), "Mathematical analysis of random noise", Bell Syst. Tech. J. 23–24
-[rice1944].
-J. S. Bendat (1964), "Probability functions for random responses", NASA CR-33.
-P. H. Wirsching, M. C. Light (1980), "Fatigue under wide band random stresses", J. Struct. Div.
-ASCE 106(7):1593–1607 [wirsching1980].
-T. Dirlik (1985), *Application of computers in fatigue analysis*, PhD thesis, University of
-Warwick [dirlik1985].
-D. Benasciutti, R. Tovo (2005), "Spectral methods for lifetime prediction under wide-band
-stationary random processes", Int. J. Fatigue 27(8):867–877 [benasciutti2005].
-W. Zhao, M. J. Baker (1992), "On the probability density function of rainflow stress range for
-stationary Gaussian processes", Int. J. Fatigue 14(2):121–135 [zhao1992].
-A. Zorman, J. Slavič, M. Boltežar (2023), "Vibration fatigue by spectral methods — a review with
-open-source support", Mech. Syst. Signal Process. 190:110149 (the FLife package).
+* Rice (1944) [rice1944]: crossing and peak rates.
+* Bendat (1964) [bendat1964]: the narrow-band (Rayleigh) method.
+* Wirsching & Light (1980) [wirsching1980].
+* Dirlik (1985) [dirlik1985].
+* Benasciutti & Tovo (2005) [benasciutti2005].
+* Zhao & Baker (1992) [zhao1992].
+* Zorman, Slavič & Boltežar (2023) [zorman2023]: the review and its FLife package.
 """
 
 from __future__ import annotations

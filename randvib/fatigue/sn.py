@@ -49,7 +49,7 @@ class SNCurve:
 
     References
     ----------
-    O. H. Basquin (1910), "The exponential law of endurance tests", Proc. ASTM 10:625–630.
+    Basquin (1910) [basquin1910].
 
     Examples
     --------

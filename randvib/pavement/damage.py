@@ -22,14 +22,11 @@ proportional to the load: ``E[P⁴] / P0⁴ = 1 + 6 s² + 3 s⁴`` for a dynamic
 
 References
 ----------
-Y. H. Huang (2004), *Pavement Analysis and Design*, 2nd ed., Pearson Prentice Hall, ch. 3
-(failure criteria; constant sets of the Asphalt Institute and Shell).
-The Asphalt Institute (1982), *Research and Development of the Asphalt Institute's Thickness
-Design Manual (MS-1)*, 9th ed., Research Report 82-2.
-A. I. M. Claussen, J. M. Edwards, P. Sommer, P. Ugé (1977), "Asphalt pavement design — the Shell
-method", Proc. 4th Int. Conf. on the Structural Design of Asphalt Pavements, Ann Arbor, 39–74.
-A. Winkelbauer (2012), "Moments and absolute moments of the normal distribution",
-arXiv:1209.4340.
+* Huang (2004) [huang2004], ch. 3: failure criteria; the constant sets of the Asphalt
+  Institute and Shell.
+* The Asphalt Institute (1982) [asphaltinstitute1982].
+* Claussen et al. (1977) [claussen1977]: the Shell method.
+* Winkelbauer (2012) [winkelbauer2012]: moments of the normal distribution.
 """
 
 from __future__ import annotations

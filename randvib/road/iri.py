@@ -27,12 +27,8 @@ samplings of the same road.)
 
 References
 ----------
-M. W. Sayers (1995), "On the calculation of International Roughness Index from longitudinal
-road profile", Transportation Research Record 1501, 1–12.
-ASTM E1926-08, Standard Practice for Computing International Roughness Index of Roads from
-Longitudinal Profile Measurements.
-M. W. Sayers (1989), "Two quarter-car models for defining road roughness: IRI and HRI",
-Transportation Research Record 1215, 165–172.
+Sayers (1995) [sayers1995]; ASTM E1926-08 [astm_e1926]; Sayers (1989) [sayers1989] (the
+half-car index HRI).
 """
 
 from __future__ import annotations
@@ -349,9 +345,9 @@ def hri(left, right, dx: float | None = None, segment_length: float | None = Non
         x=None) -> float | SegmentIRI:
     """Half-car Roughness Index [m/km]: the IRI of the average of the two tracks.
 
-    Sayers (1989): the golden car run over ``(left + right) / 2`` — a half car whose axle
-    averages the two wheel paths, so that roll (the difference) is ignored. Because the
-    filter is linear, ``HRI <= MRI`` always.
+    Sayers (1989) [sayers1989]: the golden car run over ``(left + right) / 2`` — a half car
+    whose axle averages the two wheel paths, so that roll (the difference) is ignored.
+    Because the filter is linear, ``HRI <= MRI`` always.
 
     Parameters
     ----------

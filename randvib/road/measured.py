@@ -19,11 +19,8 @@ reaches frequencies ``f = n v`` outside it.
 
 References
 ----------
-P. D. Welch (1967), "The use of fast Fourier transform for the estimation of power spectra",
-IEEE Trans. Audio Electroacoustics 15(2), 70–73.
-D. B. Percival, A. T. Walden (1993), Spectral Analysis for Physical Applications, Cambridge
-University Press, §6.17.
-ISO 8608:2016, Mechanical vibration — Road surface profiles — Reporting of measured data.
+Welch (1967) [welch1967]; Percival & Walden (1993) [percival1993], §6.17; ISO 8608:2016
+[iso8608].
 """
 
 from __future__ import annotations

@@ -28,15 +28,8 @@ range, jittered uniformly inside its band (so that the profile does not repeat).
 
 References
 ----------
-"Establishment of an Eleven-Freedom-Degree Coupling Dynamic Model of Heavy Vehicle–Pavement"
-(journal article).
-
-C. W. Kim, M. Kawatani, W. H. Lee (1997), "A study on traffic-induced vibration of steel
-girder-bridge by three-dimensional vehicle model on random road profile", Journal of the Korean
-Society of Steel Construction (KSSC).
-
-R. Xia, J. Li, J. He, D. Shi (2015), "Effect analysis of vehicle system parameters on dynamic
-response of pavement", Mathematical Problems in Engineering.
+The heavy vehicle–pavement paper [elevendof]; Kim, Kawatani & Lee (1997) [kim1997]; Xia et al.
+(2015) [xia2015].
 """
 
 from __future__ import annotations

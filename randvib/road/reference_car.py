@@ -9,9 +9,7 @@ built on them are in :mod:`randvib.road.iri` (IRI, MRI, HRI) and :mod:`randvib.r
 
 References
 ----------
-M. W. Sayers (1995), "On the calculation of International Roughness Index from longitudinal
-road profile", Transportation Research Record 1501, 1–12 [sayers1995]; ASTM E1926-08
-[astm_e1926].
+Sayers (1995) [sayers1995]; ASTM E1926-08 [astm_e1926].
 """
 
 from __future__ import annotations

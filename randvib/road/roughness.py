@@ -7,12 +7,9 @@ specification flags.
 
 References
 ----------
-M. W. Sayers, S. M. Karamihas (1996), "Estimation of rideability by analyzing longitudinal
-road profile", Transportation Research Record 1536, 110–116; ASTM E1489-08 [astm_e1489],
-Standard Practice for Computing Ride Number of Roads from Longitudinal Profile Measurements
-(from NCHRP 1-23, Janoff et al. 1985, NCHRP Report 275).
-ASTM E1926-08 (IRI); the continuous IRI over a 25 ft (7.6 m) base of profile-analysis practice
-(FHWA ProVAL's smoothness assurance).
+Sayers & Karamihas (1996) [sayers1996]; ASTM E1489-08 [astm_e1489] (from NCHRP 1-23, Janoff
+et al. 1985, NCHRP Report 275); ASTM E1926-08 [astm_e1926] (IRI); the continuous IRI over a
+25 ft (7.6 m) base of profile-analysis practice (FHWA ProVAL's smoothness assurance).
 """
 
 from __future__ import annotations

@@ -8,8 +8,7 @@ a set of profiles with that PSD and coherence (Shinozuka & Deodatis 1991).
 
 References
 ----------
-M. Shinozuka, G. Deodatis (1991), "Simulation of stochastic processes by spectral
-representation", Applied Mechanics Reviews 44(4):191–204.
+Shinozuka & Deodatis (1991) [shinozuka1991].
 """
 
 from __future__ import annotations
