@@ -173,6 +173,16 @@ def comfort_reaction(aw: float) -> str:
     1.6–2.5 very, > 2.5 extremely uncomfortable). :func:`comfort_reactions` lists every band
     that contains ``aw``.
 
+    Parameters
+    ----------
+    aw : float
+        Overall frequency-weighted acceleration (vibration total value) [m/s²].
+
+    Returns
+    -------
+    str
+        One of the labels of :data:`COMFORT_SCALE`.
+
     Examples
     --------
     >>> comfort_reaction(0.9)
@@ -189,6 +199,16 @@ def comfort_reactions(aw: float) -> tuple[str, ...]:
 
     The printed bands overlap, so 0.9 m/s² is both "fairly uncomfortable" (0.5–1) and
     "uncomfortable" (0.8–1.6).
+
+    Parameters
+    ----------
+    aw : float
+        Overall frequency-weighted acceleration [m/s²], >= 0.
+
+    Returns
+    -------
+    tuple of str
+        The labels of every band of :data:`ANNEX_C_BANDS` containing ``aw``.
 
     Examples
     --------
@@ -208,6 +228,11 @@ def estimated_vdv(a_w: float, duration_s: float) -> float:
         Frequency-weighted RMS acceleration [m/s²].
     duration_s : float
         Exposure duration T [s].
+
+    Returns
+    -------
+    float
+        eVDV [m/s^1.75].
 
     References
     ----------
@@ -230,6 +255,20 @@ def vdv_for_exposure(vdv: float, measured_s: float, exposure_s: float) -> float:
     the fourth root of time (ISO 2631-1:1997 clause 6.3.2; :func:`combined_vdv` for unequal
     periods).
 
+    Parameters
+    ----------
+    vdv : float
+        VDV measured over ``measured_s`` [m/s^1.75], >= 0.
+    measured_s : float
+        Duration of the measurement [s], > 0.
+    exposure_s : float
+        Exposure duration [s], > 0.
+
+    Returns
+    -------
+    float
+        VDV of the exposure [m/s^1.75].
+
     Examples
     --------
     >>> round(vdv_for_exposure(2.0, 60.0, 16 * 60.0), 6)   # 16x the time: twice the VDV
@@ -242,6 +281,16 @@ def vdv_for_exposure(vdv: float, measured_s: float, exposure_s: float) -> float:
 
 def combined_vdv(vdvs) -> float:
     """Total VDV of consecutive periods ``(sum VDV_i⁴)^¼`` [m/s^1.75] (clause 6.3.2).
+
+    Parameters
+    ----------
+    vdvs : array_like
+        VDV of each period [m/s^1.75], 1-D, finite and >= 0.
+
+    Returns
+    -------
+    float
+        Total VDV [m/s^1.75].
 
     Examples
     --------
@@ -262,6 +311,25 @@ class CautionZone:
     ``zone`` at ``exposure_s`` [s]: "below", "within" or "above" (``None`` without an
     exposure); ``form``: "B.1" (a_w T^½) or "B.2" (VDV, T^¼); ``value``: the quantity compared
     (a_w [m/s²] for B.1, the exposure VDV [m/s^1.75] for B.2, ``None`` without an exposure).
+
+    Parameters
+    ----------
+    form : str
+        ``"B.1"`` or ``"B.2"``.
+    enter_s, leave_s : float
+        Exposure durations entering and leaving the zone [s].
+    exposure_s : float, optional
+        The exposure classified [s].
+    zone : str, optional
+        ``"below"``, ``"within"`` or ``"above"``.
+    value : float, optional
+        The quantity compared (see above).
+
+    Examples
+    --------
+    >>> z = caution_zone_rms(0.5, 4 * 3600)
+    >>> z.form, z.zone
+    ('B.1', 'below')
     """
 
     form: str
@@ -272,7 +340,18 @@ class CautionZone:
     value: float | None = None
 
     def to_dict(self) -> dict:
-        """Plain-Python dict (JSON-serialisable)."""
+        """Plain-Python dict (JSON-serialisable).
+
+        Returns
+        -------
+        dict
+            The fields by name.
+
+        Examples
+        --------
+        >>> sorted(caution_zone_rms(0.5, 8 * 3600).to_dict())
+        ['enter_s', 'exposure_s', 'form', 'leave_s', 'value', 'zone']
+        """
         return asdict(self)
 
 
@@ -295,6 +374,11 @@ def caution_zone_rms(a_w: float, exposure_s: float | None = None) -> CautionZone
         ``1.4 a_wx, 1.4 a_wy, a_wz`` (clause 7.2.3; :data:`AXIS_FACTORS` ``"health_seat"``).
     exposure_s : float, optional
         Daily exposure duration [s] to classify.
+
+    Returns
+    -------
+    CautionZone
+        The zone's bounds [s] (form ``"B.1"``) and, with ``exposure_s``, where it stands.
 
     References
     ----------
@@ -324,6 +408,21 @@ def caution_zone_vdv(vdv: float, measured_s: float,
     ``T = measured_s (8.5/vdv)⁴`` and left at ``T = measured_s (17/vdv)⁴``. For an a_w alone
     pass ``vdv = estimated_vdv(a_w, measured_s)``.
 
+    Parameters
+    ----------
+    vdv : float
+        VDV measured over ``measured_s`` [m/s^1.75], > 0.
+    measured_s : float
+        Duration of the measurement [s], > 0.
+    exposure_s : float, optional
+        Daily exposure duration [s] to classify.
+
+    Returns
+    -------
+    CautionZone
+        The zone's bounds [s] (form ``"B.2"``) and, with ``exposure_s``, where it stands
+        (``value``: the VDV of the exposure).
+
     References
     ----------
     ISO 2631-1:1997 Annex B (B.3.1, eq. B.2) and clause 6.3.2.
@@ -350,6 +449,23 @@ class HealthGuidance:
 
     ``rms`` follows eq. B.1 with the a_w; ``vdv`` the B.2 form with the measured VDV scaled to
     the exposure (or the eVDV when no VDV is given, ``vdv_source`` says which).
+
+    Parameters
+    ----------
+    exposure_s : float
+        Daily exposure duration [s].
+    rms : CautionZone
+        The eq. B.1 assessment.
+    vdv : CautionZone
+        The eq. B.2 assessment.
+    vdv_source : str
+        ``"eVDV"`` or ``"measured VDV"``.
+
+    Examples
+    --------
+    >>> h = health_guidance(0.5, 8 * 3600)
+    >>> h.rms.form, h.vdv.form
+    ('B.1', 'B.2')
     """
 
     exposure_s: float
@@ -358,7 +474,18 @@ class HealthGuidance:
     vdv_source: str
 
     def to_dict(self) -> dict:
-        """Plain-Python dict (JSON-serialisable)."""
+        """Plain-Python dict (JSON-serialisable).
+
+        Returns
+        -------
+        dict
+            The fields by name.
+
+        Examples
+        --------
+        >>> sorted(health_guidance(0.5, 8 * 3600).to_dict())
+        ['exposure_s', 'rms', 'vdv', 'vdv_source']
+        """
         return asdict(self)
 
 
@@ -368,6 +495,27 @@ def health_guidance(a_w: float, exposure_s: float, *, vdv: float | None = None,
 
     ``a_w`` [m/s²] is classified with eq. B.1; the B.2 form uses ``vdv`` [m/s^1.75] measured
     over ``measured_s`` [s] when given, else the eVDV ``1.4 a_w T^¼`` (clause 6.3.2).
+
+    Parameters
+    ----------
+    a_w : float
+        Frequency-weighted RMS acceleration [m/s²], > 0.
+    exposure_s : float
+        Daily exposure duration [s], > 0.
+    vdv : float, optional
+        Measured VDV [m/s^1.75].
+    measured_s : float, optional
+        Duration the VDV was measured over [s] (required with ``vdv``).
+
+    Returns
+    -------
+    HealthGuidance
+        Both forms of the caution-zone assessment.
+
+    Raises
+    ------
+    ValueError
+        If ``vdv`` is given without ``measured_s``, or for a value out of range.
 
     Examples
     --------
@@ -402,6 +550,11 @@ def vibration_total_value(a_w: Mapping[str, float], point: str = "seat") -> floa
         Measuring point (and purpose) whose k factors apply: clause 8.2.2 for comfort,
         clause 7.2.3 (``"health_seat"``) for health.
 
+    Returns
+    -------
+    float
+        The point vibration total value ``a_v`` [m/s²].
+
     Examples
     --------
     >>> round(vibration_total_value({"z": 0.3, "rx": 0.4, "ry": 0.5}), 4)
@@ -422,6 +575,16 @@ def vibration_total_value(a_w: Mapping[str, float], point: str = "seat") -> floa
 
 def overall_vibration_total_value(point_values) -> float:
     """Overall vibration total value: root-sum-of-squares of point values [m/s²] (clause 8.2).
+
+    Parameters
+    ----------
+    point_values : array_like
+        Point vibration total values [m/s²], 1-D, finite and >= 0.
+
+    Returns
+    -------
+    float
+        The overall value [m/s²].
 
     Examples
     --------
@@ -449,6 +612,27 @@ class SeatVibrationTotal:
     output each axis came from; ``k``: the factors used; ``a_v`` [m/s²]; ``missing``: the
     seat axes the model does not provide (randvib's vehicles move in heave, pitch and roll
     only: no fore-aft x, lateral y or yaw rz).
+
+    Parameters
+    ----------
+    a_w : dict of str to float
+        Weighted RMS per axis.
+    labels : dict of str to str
+        The output each axis came from.
+    k : dict of str to float
+        Multiplying factors of the axes.
+    a_v : float
+        The seat's vibration total value [m/s²].
+    missing : tuple of str
+        Seat axes the model does not provide.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> res = rv.analyze(rv.vehicles.half_car(), rv.road.ISO8608("B"), speed=20.0)
+    >>> sv = seat_vibration_total_value(res)
+    >>> sorted(sv.a_w), sv.k
+    (['ry', 'z'], {'z': 1.0, 'ry': 0.4})
     """
 
     a_w: dict[str, float]
@@ -458,7 +642,19 @@ class SeatVibrationTotal:
     missing: tuple[str, ...]
 
     def to_dict(self) -> dict:
-        """Plain-Python dict (JSON-serialisable)."""
+        """Plain-Python dict (JSON-serialisable).
+
+        Returns
+        -------
+        dict
+            The fields by name.
+
+        Examples
+        --------
+        >>> sv = SeatVibrationTotal({"z": 0.3}, {"z": "seat.accel"}, {"z": 1.0}, 0.3, ())
+        >>> sorted(sv.to_dict())
+        ['a_v', 'a_w', 'k', 'labels', 'missing']
+        """
         return asdict(self)
 
 
@@ -474,6 +670,16 @@ def seat_vibration_total_value(spectrum) -> SeatVibrationTotal:
     spectrum : Spectrum or Analysis
         One-sided response PSDs (an :class:`~randvib.analysis.Analysis` gives its
         ``.spectrum``).
+
+    Returns
+    -------
+    SeatVibrationTotal
+        Per-axis weighted values, factors and the total ``a_v`` [m/s²].
+
+    Raises
+    ------
+    ValueError
+        If the spectrum has none of the seat outputs.
 
     Examples
     --------

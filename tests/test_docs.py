@@ -39,7 +39,6 @@ ALLOWLIST = {
     "randvib.comfort.record": 1,
     "randvib.divergence": 2,
     "randvib.indices": 14,
-    "randvib.iso2631": 17,
     "randvib.nonlinear.elements": 22,
     "randvib.nonlinear.integrate": 1,
     "randvib.nonlinear.linearization": 3,
