@@ -50,6 +50,22 @@ def running_rms(aw, fs: float, tau: float = 1.0, *, integration: str = "linear")
     zero before its start); ``"exponential"`` is eq. 3,
     ``sqrt(1/tau integral_{-inf}^{t0} a_w² exp((t - t0)/tau) dt)``.
 
+    Parameters
+    ----------
+    aw : array_like
+        Weighted acceleration samples [m/s²], 1-D.
+    fs : float
+        Sample rate [Hz].
+    tau : float
+        Integration time [s] (the standard's 1 s).
+    integration : str
+        ``"linear"`` (eq. 2) or ``"exponential"`` (eq. 3).
+
+    Returns
+    -------
+    numpy.ndarray
+        Running RMS [m/s²] at every sample.
+
     Examples
     --------
     >>> import numpy as np
@@ -84,6 +100,42 @@ class ComfortResult:
     translational weightings Wk and Wd (``None`` otherwise); ``weighted``, ``running`` and
     ``psd`` hold the weighted signal, the running RMS and the Welch PSDs (left out of
     :meth:`to_dict`).
+
+    Attributes
+    ----------
+    weighting : str
+        The ISO 2631-1 weighting applied (Wk, Wd, ...).
+    fs, duration_s : float
+        Sample rate [Hz] and record duration [s].
+    a_w, peak, crest_factor : float
+        Weighted RMS [m/s²], peak weighted value [m/s²] and their ratio [-] (clause 6.2.1).
+    mtvv, vdv : float
+        Maximum transient vibration value [m/s²] and vibration dose value [m/s^1.75].
+    mtvv_ratio, vdv_ratio : float
+        ``MTVV / a_w`` and ``VDV / (a_w T^¼)`` [-] against the limits 1.5 and 1.75.
+    basic_method_sufficient : bool
+        Whether the basic (RMS) evaluation suffices (clause 6.2.1 / 6.3.3).
+    evaluation, comfort, comfort_reactions
+        The evaluation asked for, the Annex C reaction and every reaction band holding a_w.
+    unweighted_rms : float
+        RMS of the record [m/s²].
+    integration, tau_s, method
+        Running-RMS integration (linear or exponential), its time [s], the filter method.
+    duration_h, health_k, evdv, vdv_exposure, health
+        The daily exposure [h] and its Annex B assessment (eVDV, VDV of the exposure).
+    source, column
+        Where the record came from.
+    weighted, running, psd
+        The weighted signal [m/s²], the running RMS [m/s²] and the Welch PSDs.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> fs = 200.0
+    >>> t = np.arange(0, 60, 1 / fs)
+    >>> r = evaluate(np.sin(2 * np.pi * 4 * t), fs)
+    >>> r.weighting, r.comfort, r.evaluation[:5]
+    ('Wk', 'fairly uncomfortable', 'basic')
     """
 
     weighting: str
@@ -116,7 +168,23 @@ class ComfortResult:
     psd: WeightedPSD | None = field(default=None, repr=False, compare=False)
 
     def to_dict(self) -> dict:
-        """Scalars and the health assessment as plain Python (JSON-serialisable)."""
+        """Scalars and the health assessment as plain Python (JSON-serialisable).
+
+        Returns
+        -------
+        dict
+            Every field but the arrays, ``health`` as a dict (or None).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> fs = 200.0
+        >>> t = np.arange(0, 60, 1 / fs)
+        >>> r = evaluate(np.sin(2 * np.pi * 4 * t), fs)
+        >>> d = r.to_dict()
+        >>> round(d["a_w"], 3), "weighted" in d
+        (0.683, False)
+        """
         skip = {"weighted", "running", "psd", "health"}
         out = {k: getattr(self, k) for k in self.__dataclass_fields__ if k not in skip}
         out["comfort_reactions"] = list(self.comfort_reactions)
@@ -124,11 +192,41 @@ class ComfortResult:
         return out
 
     def to_json(self) -> str:
-        """:meth:`to_dict` as one line of JSON."""
+        """:meth:`to_dict` as one line of JSON.
+
+        Returns
+        -------
+        str
+            The JSON text.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> fs = 200.0
+        >>> t = np.arange(0, 60, 1 / fs)
+        >>> r = evaluate(np.sin(2 * np.pi * 4 * t), fs)
+        >>> r.to_json()[:17]
+        '{"weighting": "Wk'
+        """
         return json.dumps(self.to_dict())
 
     def summary(self) -> str:
-        """A readable multi-line summary (what ``randvib comfort`` prints)."""
+        """A readable multi-line summary (what ``randvib comfort`` prints).
+
+        Returns
+        -------
+        str
+            One line per quantity, with the clauses of the standard.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> fs = 200.0
+        >>> t = np.arange(0, 60, 1 / fs)
+        >>> r = evaluate(np.sin(2 * np.pi * 4 * t), fs)
+        >>> r.summary().splitlines()[0]
+        'record: 60.0 s at 200 Hz, weighting Wk'
+        """
         src = f"{self.source} [{self.column}]" if self.source else "record"
         lines = [f"{src}: {self.duration_s:.1f} s at {self.fs:g} Hz, weighting {self.weighting}",
                  f"  {'weighted RMS a_w (6.1)':<34s}{self.a_w:10.4g} m/s^2",
@@ -253,6 +351,38 @@ def evaluate_file(path, column: str | int | None = None, fs: float | None = None
     """:func:`read_record` then :func:`evaluate` (what ``randvib comfort FILE.csv`` runs).
 
     Keyword arguments beyond ``duration_h`` go to :func:`evaluate`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        CSV file with a header (see :func:`read_record`).
+    column : str or int, optional
+        The acceleration column (name or index).
+    fs : float, optional
+        Sample rate [Hz] when the file has no time column.
+    weighting : str
+        ISO 2631-1 weighting.
+    duration_h : float, optional
+        Daily exposure [h] for the health guidance.
+    **kwargs
+        Further keywords of :func:`evaluate`.
+
+    Returns
+    -------
+    ComfortResult
+        The evaluation, with ``source`` and ``column`` set.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 30.0, 0.005)
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "seat.csv"
+    >>> np.savetxt(path, np.column_stack([t, np.sin(2 * np.pi * 4 * t)]), delimiter=",",
+    ...            header="time [s],az [m/s^2]", comments="")
+    >>> r = evaluate_file(path)
+    >>> r.column, round(r.a_w, 3)
+    ('az [m/s^2]', 0.683)
     """
     return evaluate(read_record(path, column=column, fs=fs), weighting=weighting,
                     duration_h=duration_h, **kwargs)

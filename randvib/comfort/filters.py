@@ -53,6 +53,16 @@ def analog_sections(name: str) -> list[tuple[np.ndarray, np.ndarray]]:
     low pass ``Hl``, the acceleration–velocity transition ``Ht`` and, where present, the
     upward step ``Hs`` (ISO 2631-1:1997 Annex A).
 
+    Parameters
+    ----------
+    name : str
+        ISO 2631-1 weighting (Wk, Wd, ...).
+
+    Returns
+    -------
+    list of (numpy.ndarray, numpy.ndarray)
+        Numerator and denominator coefficients of each section.
+
     Examples
     --------
     >>> [len(a) - 1 for b, a in analog_sections("Wk")]   # four second-order sections

@@ -25,6 +25,24 @@ class WeightedPSD:
 
     ``f`` [Hz]; ``psd`` and ``weighted_psd`` one-sided [(m/s²)²/Hz]; ``nperseg`` samples per
     Hann-windowed segment (50 % overlap).
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Frequencies [Hz].
+    psd, weighted_psd : numpy.ndarray
+        One-sided PSD of the record and its weighted version [(m/s²)²/Hz].
+    weighting : str
+        The ISO 2631-1 weighting.
+    nperseg : int
+        Samples per segment.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = weighted_psd(np.random.default_rng(1).standard_normal(60_000), 500.0)
+    >>> p.weighting, p.f.shape == p.weighted_psd.shape
+    ('Wk', True)
     """
 
     f: np.ndarray
@@ -34,11 +52,37 @@ class WeightedPSD:
     nperseg: int
 
     def weighted_rms(self) -> float:
-        """``sqrt(integral |W|² G df)`` [m/s²]."""
+        """``sqrt(integral |W|² G df)`` [m/s²].
+
+        Returns
+        -------
+        float
+            The weighted RMS [m/s²] (trapezoid rule on ``f``).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> p = weighted_psd(np.random.default_rng(1).standard_normal(60_000), 500.0)
+        >>> round(p.weighted_rms(), 3)              # Wk keeps ~28 % of a 0-250 Hz white RMS
+        0.284
+        """
         return float(np.sqrt(np.trapezoid(self.weighted_psd, self.f)))
 
     def rms(self) -> float:
-        """``sqrt(integral G df)`` [m/s²] (unweighted)."""
+        """``sqrt(integral G df)`` [m/s²] (unweighted).
+
+        Returns
+        -------
+        float
+            The RMS [m/s²] (trapezoid rule on ``f``).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> p = weighted_psd(np.random.default_rng(1).standard_normal(60_000), 500.0)
+        >>> round(p.rms(), 2)                       # unit-variance white noise
+        1.0
+        """
         return float(np.sqrt(np.trapezoid(self.psd, self.f)))
 
 
@@ -48,6 +92,22 @@ def weighted_psd(a, fs: float, weighting: str = "Wk", *,
 
     ``nperseg`` defaults to 10 s of samples (0.1 Hz resolution), or a quarter of the record
     when it is shorter than 40 s (but at least 256 samples, or the whole record).
+
+    Parameters
+    ----------
+    a : array_like
+        Acceleration samples [m/s²], 1-D.
+    fs : float
+        Sample rate [Hz].
+    weighting : str
+        ISO 2631-1 weighting.
+    nperseg : int, optional
+        Samples per Hann segment.
+
+    Returns
+    -------
+    WeightedPSD
+        Frequencies, the PSD and the weighted PSD.
 
     Examples
     --------

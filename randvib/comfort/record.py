@@ -42,6 +42,13 @@ class Record:
         File the record came from.
     time_column : str or None
         Name of the time column used for ``fs``, if any.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rec = Record(np.zeros(1000), 100.0)
+    >>> rec.duration_s, rec.column
+    (10.0, 'a')
     """
 
     a: np.ndarray = field(repr=False)
