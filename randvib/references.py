@@ -2,7 +2,12 @@
 
 Docstrings cite a work by author and year and its key in brackets, e.g. "Sun (2013) eq. 69
 [sun2013]"; the key is an entry of :data:`REFERENCES` (the documentation renders them as
-links; a test checks that every bracketed key exists and every entry is cited).
+links; a test checks that every bracketed key exists and every entry is cited). The teaching
+notebooks (``notebooks/``) cite the same way; the works only they cite are the moving-load
+closed forms of Kenney (1954) [kenney1954] and Frýba (1999) [fryba1999], the quarter-car
+closed forms of Gobbi & Mastinu (2001) [gobbi2001], the dynamic-load magnitudes of
+Cebon (1999) [cebon1999], the spectral-estimation textbook of Bendat & Piersol (2010)
+[bendat2010] and the layered-system theory of Burmister (1945) [burmister1945].
 
 Examples
 --------
@@ -77,6 +82,17 @@ REFERENCES: dict[str, str] = {
                 "Fatigue 14(2):121–135.",
     "wirsching1980": 'P. H. Wirsching, M. C. Light (1980), "Fatigue under wide band random '
                      'stresses", Journal of the Structural Division (ASCE) 106(7):1593–1607.',
+    # ---- active and semi-active suspension
+    "karnopp1974": 'D. Karnopp, M. J. Crosby, R. A. Harwood (1974), "Vibration control using '
+                   'semi-active force generators", Journal of Engineering for Industry (ASME) '
+                   "96(2):619–626.",
+    "valasek1997": 'M. Valášek, M. Novák, Z. Šika, O. Vaculín (1997), "Extended ground-hook — '
+                   'new concept of semi-active control of truck\'s suspension", Vehicle System '
+                   "Dynamics 27(5–6):289–303.",
+    "hrovat1997": 'D. Hrovat (1997), "Survey of advanced suspension developments and related '
+                  'optimal control applications", Automatica 33(10):1781–1817.',
+    "nabeya1951": 'S. Nabeya (1951), "Absolute moments in 2-dimensional normal distribution", '
+                  "Annals of the Institute of Statistical Mathematics 3(1):2–6.",
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
                  "Hall.",
     # ---- fatigue
@@ -139,6 +155,18 @@ REFERENCES: dict[str, str] = {
     "skar2020": 'A. Skar, S. Andersen (2020), "ALVA: An adaptive MATLAB package for layered '
                 'viscoelastic analysis", Journal of Open Source Software 5(55):2548, '
                 "doi:10.21105/joss.02548.",
+    # ---- cited by the teaching notebooks
+    "kenney1954": 'J. T. Kenney (1954), "Steady-state vibrations of beam on elastic foundation '
+                  'for moving load", Journal of Applied Mechanics 21(4):359–364.',
+    "fryba1999": "L. Frýba (1999), Vibration of Solids and Structures under Moving Loads, 3rd "
+                 "ed., Thomas Telford, London.",
+    "gobbi2001": 'M. Gobbi, G. Mastinu (2001), "Analytical description and optimization of the '
+                 'dynamic behaviour of passively suspended road vehicles", Journal of Sound and '
+                 "Vibration 245(3):457–481.",
+    "cebon1999": "D. Cebon (1999), Handbook of Vehicle–Road Interaction, Swets & Zeitlinger, "
+                 "Lisse.",
+    "bendat2010": "J. S. Bendat, A. G. Piersol (2010), Random Data: Analysis and Measurement "
+                  "Procedures, 4th ed., Wiley.",
 }
 
 

@@ -106,6 +106,7 @@ class Report:
     crosscheck: list[dict] | None = None
     pavement: dict | None = None
     warnings: list[str] = field(default_factory=list)
+    fatigue: dict | None = None
     figures: dict = field(default_factory=dict)
     measured: list[MeasuredProfile] = field(default_factory=list)
 
@@ -211,9 +212,15 @@ def build_report(spec: Spec, *, figures: bool = True,
             say("pavement response in the moving frame")
             pav = _pavement(spec, ref)
         measured = _measured(spec)
+        fatigue = None
+        if spec.fatigue:
+            from .fatigue import fatigue_table
+
+            say(f"fatigue of {len(spec.fatigue['parts'])} part(s)")
+            fatigue = fatigue_table(spec, cases)
         caught = sorted({f"{w.category.__name__}: {' '.join(str(w.message).split())}"
                          for w in rec})
-    report = Report(spec, cases, modes, cross, pav, caught, measured=measured)
+    report = Report(spec, cases, modes, cross, pav, caught, measured=measured, fatigue=fatigue)
     if figures:
         from .figures import report_figures
 
@@ -238,7 +245,12 @@ def _crosscheck(spec: Spec, ref: Case) -> list[dict]:
 def _pavement(spec: Spec, ref: Case) -> dict:
     from ..pavement import BeamOnFoundation, moving_response
 
+    if spec.pavement["type"] == "layered":
+        from .layered import layered_section
+
+        return layered_section(spec, ref)
     p = dict(spec.pavement)
+    p.pop("type")
     x_min, x_max = p.pop("x_min", None), p.pop("x_max", None)
     beam = BeamOnFoundation(**p)
     xs = [w.x for w in spec.vehicle.wheels]
@@ -254,7 +266,7 @@ def _pavement(spec: Spec, ref: Case) -> dict:
     checks = sorted({f"{w.category.__name__}: {w.message}" for w in caught})
     for w in caught:                                 # (and in the report's warning list)
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return {"model": repr(beam), "road": ref.road, "speed": ref.speed,
+    return {"kind": "beam", "model": repr(beam), "road": ref.road, "speed": ref.speed,
             "critical_speed": beam.critical_speed, "x": x.tolist(), "mean": mr.mean.tolist(),
             "std": mr.std.tolist(), "max_mean": float(mr.mean.max()),
             "max_std": float(mr.std.max()) if finite else None, "checks": checks,
