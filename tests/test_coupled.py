@@ -40,7 +40,7 @@ def fryba(P, beam, v, x, t, n_modes):
 
 
 @pytest.mark.reference(
-    source="Frýba (1999), Vibration of Solids and Structures under Moving Loads: constant "
+    source="Frýba (1999) [fryba1999], Vibration of Solids and Structures under Moving Loads: "
            "force on a simply supported beam",
     quantity="deflection histories at L/2 and L/4 (3 modes), up to the critical speed",
     tolerance="atol 1e-3 of the peak")

@@ -46,8 +46,8 @@ def test_static_limit_is_hetenyi():
 
 
 @pytest.mark.reference(
-    source="Kenney (1954) closed form, peak β/(2k)/√(1 - α²); contour (residue) integration "
-           "of the wavenumber integral",
+    source="Kenney (1954) [kenney1954] closed form, peak β/(2k)/√(1 - α²); contour "
+           "(residue) integration of the wavenumber integral",
     quantity="moving constant load on an undamped beam on a foundation: peak and deflection "
              "along x",
     tolerance="rtol 1e-5 (peak); atol 1e-4 of the peak (along x)")
