@@ -45,7 +45,6 @@ ALLOWLIST = {
     "randvib.cli": 1,
     "randvib.divergence": 2,
     "randvib.indices": 14,
-    "randvib.nonlinear.elements": 22,
     "randvib.nonlinear.integrate": 1,
     "randvib.nonlinear.linearization": 3,
     "randvib.nonlinear.simulate": 2,

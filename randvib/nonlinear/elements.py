@@ -41,6 +41,11 @@ class Equivalent:
         Equivalent damping ``E[dF/dd']`` [N s/m].
     mean_force : float
         ``E[F]`` [N].
+
+    Examples
+    --------
+    >>> Equivalent(k=0.0, c=2000.0, mean_force=-50.0).c
+    2000.0
     """
 
     k: float
@@ -62,20 +67,91 @@ class NonlinearElement:
     coordinate that this law replaces: ``"c"`` (a damper law), ``"k"`` (a spring law),
     ``"kc"`` (the whole element, e.g. a tire) or ``""`` (the law acts in addition, e.g. a bump
     stop).
+
+    A subclass defines the three methods; their documentation below is the contract every
+    element follows (the subclasses' methods inherit it).
+
+    Examples
+    --------
+    >>> from randvib.nonlinear import CubicSpring
+    >>> spring = CubicSpring(2.0)
+    >>> isinstance(spring, NonlinearElement), spring.replaces
+    (True, '')
     """
 
     replaces: str = ""
 
     def force(self, d, d_rate):
-        """Force [N] at displacement ``d`` [m] and rate ``d_rate`` [m/s] (arrays broadcast)."""
+        """Force [N] at displacement ``d`` [m] and rate ``d_rate`` [m/s] (arrays broadcast).
+
+        Parameters
+        ----------
+        d : array_like
+            Displacement of the element's coordinate [m] (from the static equilibrium).
+        d_rate : array_like
+            Its rate [m/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            The element's force [N], broadcast shape of ``d`` and ``d_rate``.
+
+        Examples
+        --------
+        >>> from randvib.nonlinear import CubicSpring
+        >>> float(CubicSpring(2.0).force(0.5, 0.0))            # k3 d³
+        0.25
+        """
         raise NotImplementedError
 
     def tangent(self, d, d_rate):
-        """``(dF/dd [N/m], dF/dd' [N s/m])`` at ``(d, d_rate)`` (for Newton iterations)."""
+        """``(dF/dd [N/m], dF/dd' [N s/m])`` at ``(d, d_rate)`` (for Newton iterations).
+
+        Parameters
+        ----------
+        d : array_like
+            Displacement [m].
+        d_rate : array_like
+            Rate [m/s].
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            Tangent stiffness [N/m] and tangent damping [N s/m].
+
+        Examples
+        --------
+        >>> from randvib.nonlinear import CubicSpring
+        >>> k, c = CubicSpring(2.0).tangent(0.5, 0.0)            # 3 k3 d², 0
+        >>> float(k), float(c)
+        (1.5, 0.0)
+        """
         raise NotImplementedError
 
     def equivalent(self, mean: float, std: float, std_rate: float) -> Equivalent:
-        """Gaussian-closure gains for ``d ~ N(mean, std²)``, ``d' ~ N(0, std_rate²)``."""
+        """Gaussian-closure gains for ``d ~ N(mean, std²)``, ``d' ~ N(0, std_rate²)``.
+
+        Parameters
+        ----------
+        mean : float
+            Mean displacement [m].
+        std : float
+            Standard deviation of the displacement [m].
+        std_rate : float
+            Standard deviation of the rate [m/s].
+
+        Returns
+        -------
+        Equivalent
+            ``k = E[dF/dd]`` [N/m], ``c = E[dF/dd']`` [N s/m] and ``E[F]`` [N].
+
+        Examples
+        --------
+        >>> from randvib.nonlinear import CubicSpring
+        >>> eq = CubicSpring(2.0).equivalent(0.0, 0.1, 1.0)    # k_eq = 3 k3 s²
+        >>> round(eq.k, 12), eq.c, eq.mean_force
+        (0.06, 0.0, 0.0)
+        """
         raise NotImplementedError
 
 
@@ -199,6 +275,11 @@ class CubicSpring(NonlinearElement):
     """A hardening (``k3 > 0``) or softening cubic spring term ``F = k3 d³`` [N], in addition to
     the model's linear spring (a Duffing element).
 
+    Parameters
+    ----------
+    k3 : float
+        Cubic coefficient [N/m³] (finite; negative: softening).
+
     Notes
     -----
     ``k_eq = 3 k3 (s² + m²)``, ``E[F] = k3 (m³ + 3 m s²)``.
@@ -321,6 +402,15 @@ class UnilateralTire(NonlinearElement):
     Attached to ``"tire.<w>.deflection"`` (compression positive), it replaces the model's
     linear tire (stiffness ``k`` [N/m], damping ``c`` [N s/m]) whose static load is
     ``static_load`` [N]: the dynamic force is ``F = max(k d + c d', -static_load)``.
+
+    Parameters
+    ----------
+    k : float
+        Tire stiffness [N/m], > 0.
+    c : float
+        Tire damping [N s/m], >= 0.
+    static_load : float
+        Static wheel load [N], > 0.
 
     Notes
     -----
