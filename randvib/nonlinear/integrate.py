@@ -24,7 +24,27 @@ _BETA, _GAMMA = 0.25, 0.5
 @dataclass(frozen=True)
 class NewtonNewmarkResult:
     """Displacements, velocities, accelerations, each (R, nt, n), and element forces
-    (R, nt, n_elements) [N]; ``newton_iterations`` is the largest count any step took."""
+    (R, nt, n_elements) [N]; ``newton_iterations`` is the largest count any step took.
+
+    Parameters
+    ----------
+    u, v, a : numpy.ndarray
+        Displacements [m], velocities [m/s], accelerations [m/s²], each (R, nt, n).
+    forces : numpy.ndarray
+        Element forces [N], (R, nt, n_elements).
+    newton_iterations : int
+        Largest number of Newton iterations of any step.
+
+    Examples
+    --------
+    See :func:`newmark_newton`.
+
+    >>> import numpy as np
+    >>> r = NewtonNewmarkResult(np.zeros((1, 2, 1)), np.zeros((1, 2, 1)), np.zeros((1, 2, 1)),
+    ...                         np.zeros((1, 2, 0)), 1)
+    >>> r.u.shape, r.newton_iterations
+    ((1, 2, 1), 1)
+    """
 
     u: np.ndarray
     v: np.ndarray

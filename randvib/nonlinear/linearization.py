@@ -51,6 +51,17 @@ class LinearizationStep:
         Mean of each element's coordinate [m].
     change : float
         Largest relative change of ``std``/``std_rate`` from the previous step.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+    >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+    ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> step = car.linearize(road, 20.0).history[-1]
+    >>> step.gains[0].c, bool(step.change < 1e-8)
+    (15000.0, True)
     """
 
     gains: tuple[Equivalent, ...]
@@ -73,6 +84,17 @@ class LinearizedAnalysis(Analysis):
         Element label -> mean of its coordinate [m] (0 for odd laws).
     history : list of LinearizationStep
     iterations : int
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+    >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+    ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> res = rv.analyze(car, road, 20.0, linearize="statistical")
+    >>> type(res).__name__, bool(res.mean["stroke.W"] < 0.0)     # the damper jacks down
+    ('LinearizedAnalysis', True)
     """
 
     nonlinear_vehicle: NonlinearVehicle
@@ -86,6 +108,7 @@ class LinearizedAnalysis(Analysis):
 
     @property
     def iterations(self) -> int:
+        """Number of fixed-point iterations taken."""
         return len(self.history)
 
 

@@ -36,6 +36,17 @@ class NonlinearSimulation:
         [m/s].
     newton_iterations : int
         Largest number of Newton iterations a step needed.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+    >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+    ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> sim = car.simulate(road, 20.0, duration=10.0, rng=1)
+    >>> sim.histories["stroke.W"].shape[1] == sim.t.size
+    True
     """
 
     t: np.ndarray
@@ -44,7 +55,28 @@ class NonlinearSimulation:
     newton_iterations: int
 
     def rms(self, label: str) -> float:
-        """RMS over all realizations and times (in the output's unit)."""
+        """RMS over all realizations and times (in the output's unit).
+
+        Parameters
+        ----------
+        label : str
+            An output or ``"<element label>.force"``.
+
+        Returns
+        -------
+        float
+            The RMS [unit of the output].
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+        >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+        ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+        >>> round(car.simulate(road, 20.0, duration=10.0, rng=1).rms("stroke.W"), 5)
+        0.00883
+        """
         return float(np.sqrt(np.mean(self.histories[label] ** 2)))
 
 

@@ -42,6 +42,17 @@ class Attachment:
         ``dd/dq``.
     e : ndarray (N,)
         ``dd/dxi`` (non-zero for tire deflections).
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+    >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+    ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> att = car.attachments[0]
+    >>> att.label, att.k0, att.c0                     # the quarter car's ks, cs
+    ('stroke.W', 1000000.0, 15000.0)
     """
 
     label: str
@@ -52,7 +63,23 @@ class Attachment:
     e: np.ndarray
 
     def linear_part(self) -> tuple[float, float]:
-        """The stiffness and damping of the linear model this element takes out [N/m, N s/m]."""
+        """The stiffness and damping of the linear model this element takes out [N/m, N s/m].
+
+        Returns
+        -------
+        tuple of float
+            ``(k, c)``: ``k0``/``c0`` where the element replaces them, else 0.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+        >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+        ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+        >>> car.attachments[0].linear_part()              # a damper law replaces c only
+        (0.0, 15000.0)
+        """
         rep = self.element.replaces
         return (self.k0 if "k" in rep else 0.0), (self.c0 if "c" in rep else 0.0)
 
@@ -132,6 +159,7 @@ class NonlinearVehicle:
 
     @property
     def name(self) -> str:
+        """The linear model's name."""
         return self.vehicle.name
 
     @property
@@ -141,7 +169,36 @@ class NonlinearVehicle:
 
     def linearize(self, road, speed: float = 20.0, f=None, **options):
         """:func:`randvib.nonlinear.linearize` on this vehicle (what ``rv.analyze(...,
-        linearize="statistical")`` calls)."""
+        linearize="statistical")`` calls).
+
+        Parameters
+        ----------
+        road : RoadPSD
+            The road.
+        speed : float
+            Speed [m/s].
+        f : array_like, optional
+            Frequency grid [Hz] (default: the linear model's grid).
+        **options
+            Keywords of :func:`~randvib.nonlinear.linearize` (``tol``, ``max_iter``,
+            ``relaxation``, ``coherence``, ``outputs``...).
+
+        Returns
+        -------
+        LinearizedAnalysis
+            The analysis of the equivalent linear model at the fixed point.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+        >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+        ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+        >>> res = car.linearize(road, 20.0)
+        >>> res.gains["stroke.W"].c, res.iterations
+        (15000.0, 2)
+        """
         from .linearization import linearize
 
         return linearize(self, road, speed, f, **options)
@@ -149,7 +206,39 @@ class NonlinearVehicle:
     def simulate(self, road, speed: float = 20.0, duration: float = 60.0, dt=None, rng=None,
                  **options):
         """:func:`randvib.nonlinear.simulate_nonlinear` on this vehicle (what
-        ``rv.timedomain.simulate`` calls)."""
+        ``rv.timedomain.simulate`` calls).
+
+        Parameters
+        ----------
+        road : RoadPSD
+            The road the profiles are synthesized from.
+        speed : float
+            Speed [m/s].
+        duration : float
+            Simulated time after the warm-up [s].
+        dt : float, optional
+            Time step [s].
+        rng : numpy.random.Generator or int, optional
+            Randomness of the synthesized roads.
+        **options
+            Keywords of :func:`~randvib.nonlinear.simulate_nonlinear`.
+
+        Returns
+        -------
+        NonlinearSimulation
+            Time histories of the outputs and element forces.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+        >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+        ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+        >>> sim = car.simulate(road, 20.0, duration=10.0, rng=1)
+        >>> round(sim.rms("stroke.W"), 5)                 # m
+        0.00883
+        """
         from .simulate import simulate_nonlinear
 
         return simulate_nonlinear(self, road, speed, duration, dt, rng, **options)
@@ -165,6 +254,18 @@ class NonlinearVehicle:
         Returns
         -------
         VehicleModel
+            The equivalent linear model.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
+        >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
+        ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
+        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+        >>> from randvib.nonlinear import Equivalent
+        >>> car.equivalent_model([Equivalent(0.0, 15000.0, 0.0)]).name
+        'quarter car (equivalent linear)'
         """
         veh = self.vehicle
         K, C = np.array(veh.K), np.array(veh.C)
