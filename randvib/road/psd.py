@@ -63,6 +63,18 @@ def iso_class(Gd_n0: float) -> str:
     Class X covers ``[mean_X / 2, 2 mean_X)``; values below class A's range are reported as
     ``"A"`` and above class H's as ``"H"``.
 
+    Parameters
+    ----------
+    Gd_n0 : float
+        Displacement PSD at 0.1 cycle/m [m³], > 0.
+
+    Returns
+    -------
+    str
+        The class letter ``"A"`` … ``"H"``.
+
+    Examples
+    --------
     >>> iso_class(256e-6), iso_class(93e-6)
     ('C', 'B')
     """
@@ -75,7 +87,14 @@ class RoadPSD:
     """Base class of road PSD models: ``Gd(n)`` one-sided per cycle/m [m³].
 
     Subclasses implement :meth:`_gd` for ``n > 0``; the base class applies the optional band
-    limits ``n_min <= n <= n_max`` [cycles/m] (zero outside) and validates input.
+    limits ``n_min <= n <= n_max`` [cycles/m] (zero outside) and validates input. Call a
+    model with spatial frequencies to evaluate ``Gd``.
+
+    Examples
+    --------
+    >>> road = ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> road(0.1), road(0.005), road.band_limits()
+    (0.000256, 0.0, (0.011, 2.83))
     """
 
     n_min: float | None = None
@@ -111,21 +130,94 @@ class RoadPSD:
 
     # conversions ----------------------------------------------------------------
     def temporal(self, f, speed: float) -> np.ndarray:
-        """One-sided temporal PSD per Hz seen at ``speed`` [m/s]: ``G(f) = Gd(f/v)/v`` [m²/Hz]."""
+        """One-sided temporal PSD per Hz seen at ``speed`` [m/s]: ``G(f) = Gd(f/v)/v`` [m²/Hz].
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz], >= 0.
+        speed : float
+            Speed [m/s], > 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``G(f)`` [m²/Hz].
+
+        Examples
+        --------
+        >>> ISO8608("C").temporal([1.0, 2.0], 20.0)        # Gd0 n0² v / f²
+        array([5.12e-05, 1.28e-05])
+        """
         v = check_speed(speed)
         return self(np.asarray(f, dtype=float) / v) / v
 
     def angular_psd(self, Omega) -> np.ndarray:
-        """One-sided PSD per rad/m ``Phi(Omega) = Gd(Omega/2pi)/(2pi)`` [m³/rad]."""
+        """One-sided PSD per rad/m ``Phi(Omega) = Gd(Omega/2pi)/(2pi)`` [m³/rad].
+
+        Parameters
+        ----------
+        Omega : array_like
+            Angular spatial frequencies [rad/m], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``Phi(Omega)`` [m³/rad].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> bool(np.isclose(ISO8608("C").angular_psd(2 * np.pi * 0.1), 256e-6 / (2 * np.pi)))
+        True
+        """
         return self(np.asarray(Omega, dtype=float) / _TWO_PI) / _TWO_PI
 
     def two_sided_angular_psd(self, Omega) -> np.ndarray:
         """Two-sided PSD per rad/m ``S(Omega) = Gd(|Omega|/2pi)/(4pi)`` (the convention of
-        Sun 2013 [sun2013])."""
+        Sun 2013 [sun2013]).
+
+        Parameters
+        ----------
+        Omega : array_like
+            Angular spatial frequencies [rad/m] (negative ones mirror the positive).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``S(Omega)`` [m³/rad].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> bool(np.isclose(ISO8608("C").two_sided_angular_psd(-2 * np.pi * 0.1),
+        ...                 256e-6 / (4 * np.pi)))
+        True
+        """
         return self(np.abs(np.asarray(Omega, dtype=float)) / _TWO_PI) / (4.0 * np.pi)
 
     def variance(self, n_min: float, n_max: float, num: int = 20001) -> float:
-        """Profile variance [m²] between ``n_min`` and ``n_max`` [cycles/m] (log-grid rule)."""
+        """Profile variance [m²] between ``n_min`` and ``n_max`` [cycles/m] (log-grid rule).
+
+        Parameters
+        ----------
+        n_min, n_max : float
+            Band [cycles/m], ``0 < n_min < n_max``.
+        num : int
+            Points of the geometric trapezoid grid.
+
+        Returns
+        -------
+        float
+            The variance [m²].
+
+        Examples
+        --------
+        The class C mean over ISO 8608's band, ``Gd0 n0² (1/n_min - 1/n_max)``:
+
+        >>> round(ISO8608("C").variance(0.011, 2.83) * 1e6, 1)      # mm²
+        231.8
+        """
         lo, hi = check_positive("n_min", n_min), check_positive("n_max", n_max)
         if lo >= hi:
             raise ValueError(f"n_min: must be < n_max={hi!r}, got {lo!r}")
@@ -133,7 +225,18 @@ class RoadPSD:
         return float(np.trapezoid(self(n), n))
 
     def band_limits(self) -> tuple[float | None, float | None]:
-        """``(n_min, n_max)`` [cycles/m]; ``None`` where the model is unbounded."""
+        """``(n_min, n_max)`` [cycles/m]; ``None`` where the model is unbounded.
+
+        Returns
+        -------
+        tuple of (float or None, float or None)
+            The band limits.
+
+        Examples
+        --------
+        >>> ISO8608("C", n_min=0.011).band_limits()
+        (0.011, None)
+        """
         return self.n_min, self.n_max
 
     def tail_slopes(self) -> tuple[float | None, float | None]:
@@ -144,6 +247,11 @@ class RoadPSD:
         a PSD that vanishes faster than any power there reports ``-inf`` (high end) or
         ``+inf`` (low end). The temporal PSD ``G(f) = Gd(f/v)/v`` has the same slopes, which
         decide whether a response variance is finite (:mod:`randvib.divergence`).
+
+        Returns
+        -------
+        tuple of (float or None, float or None)
+            Slopes at the low and the high end.
 
         Examples
         --------
@@ -204,6 +312,27 @@ class PowerLaw(RoadPSD):
         """From the one-sided per rad/m form ``Phi(Omega) = Phi0 (Omega/Omega0)^-w``.
 
         ``Phi0`` [m³/rad] at ``Omega0`` [rad/m]. Converted with ``Gd(n) = 2 pi Phi(2 pi n)``.
+
+        Parameters
+        ----------
+        Phi0 : float
+            Level at ``Omega0`` [m³/rad], > 0.
+        w : float
+            Waviness (exponent).
+        Omega0 : float
+            Reference angular spatial frequency [rad/m].
+        n_min, n_max : float, optional
+            Band limits [cycles/m].
+
+        Returns
+        -------
+        PowerLaw
+            The same road, one-sided per cycle/m.
+
+        Examples
+        --------
+        >>> round(PowerLaw.angular(Phi0=1e-6).Gd0 / 1e-6, 6)       # 2 pi
+        6.283185
         """
         check_positive("Phi0", Phi0)
         check_positive("Omega0", Omega0)
@@ -217,6 +346,27 @@ class PowerLaw(RoadPSD):
         [sun2013]).
 
         ``S0`` [m³/rad] at ``Omega0`` [rad/m]. Converted with ``Gd(n) = 4 pi S(2 pi n)``.
+
+        Parameters
+        ----------
+        S0 : float
+            Level at ``Omega0`` [m³/rad], > 0.
+        w : float
+            Waviness (exponent).
+        Omega0 : float
+            Reference angular spatial frequency [rad/m].
+        n_min, n_max : float, optional
+            Band limits [cycles/m].
+
+        Returns
+        -------
+        PowerLaw
+            The same road, one-sided per cycle/m.
+
+        Examples
+        --------
+        >>> round(PowerLaw.two_sided(S0=1e-6).Gd0 / 1e-6, 6)       # 4 pi
+        12.566371
         """
         check_positive("S0", S0)
         check_positive("Omega0", Omega0)
@@ -272,7 +422,22 @@ class ISO8608(PowerLaw):
 
 
 class GBT7031(ISO8608):
-    """Chinese standard GB/T 7031 road class A–H (same class values as ISO 8608)."""
+    """Chinese standard GB/T 7031 road class A–H (same class values as ISO 8608).
+
+    Parameters
+    ----------
+    road_class : str
+        ``"A"`` … ``"H"``.
+    bound : {"mean", "lower", "upper"}
+        Class mean or bound.
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> GBT7031("C").Gd0 == ISO8608("C").Gd0
+    True
+    """
 
 
 
@@ -282,6 +447,22 @@ class BandLimitedPowerLaw(PowerLaw):
     ``Gq(n) = Gq(n0) (n/n0)^-W`` for ``n_min <= n <= n_max`` [cycles/m] (the paper's
     ``n_l``, ``n_u``, accepted as deprecated names), zero outside; for ``W = 2`` the temporal
     form is ``G(f) = Gq(n0) n0² v / f²`` (eq. 8, per Hz).
+
+    Parameters
+    ----------
+    Gd0 : float
+        ``Gq(n0)`` [m³].
+    w : float
+        Waviness ``W``.
+    n0 : float
+        Reference spatial frequency [cycles/m].
+    n_min, n_max : float
+        Band limits [cycles/m] (default 0.011 and 2.83).
+
+    Examples
+    --------
+    >>> BandLimitedPowerLaw(256e-6)([0.005, 0.1, 3.0]).tolist()
+    [0.0, 0.000256, 0.0]
     """
 
     def __init__(self, Gd0: float, w: float = 2.0, n0: float = 0.1, *, n_min: float = 0.011,
@@ -348,6 +529,14 @@ class FilteredWhiteNoise(RoadPSD):
         Cut-off spatial frequency [cycles/m]; 0.011 (ISO 8608's lowest) by default.
     n0 : float
         Reference spatial frequency [cycles/m], 0.1.
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> road = FilteredWhiteNoise(Gd0=256e-6, n00=0.05)
+    >>> round(road(0.0) * 1e3, 6), round(road.variance_total * 1e6, 2)   # m³ x1e3, mm²
+    (1.024, 80.42)
     """
 
     finite_at_zero = True
