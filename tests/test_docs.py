@@ -65,7 +65,6 @@ ALLOWLIST = {
     "randvib.road.measured": 5,
     "randvib.road.profile": 8,
     "randvib.road.profile_analysis": 2,
-    "randvib.road.psd_forms": 8,
     "randvib.specs": 2,
     "randvib.specs.build": 12,
     "randvib.specs.read": 2,

@@ -51,7 +51,21 @@ class _SunForm(RoadPSD):
 class SayersPower(_SunForm):
     """Sayers' power form, Sun (2013) eq. 5 [sun2013]: ``S(Omega) = A Omega^a`` (a < 0, e.g. -2).
 
-    Parameters: ``A`` [m^(3+a)], exponent ``a`` (dimensionless), ``convention`` of S.
+    Parameters
+    ----------
+    A : float
+        Level [m^(3+a)], > 0.
+    a : float
+        Exponent (dimensionless), e.g. -2.
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> SayersPower(A=1e-6, a=-2.0).S(0.5)                 # 1e-6 / 0.5²
+    4e-06
     """
 
     def __init__(self, A: float, a: float = -2.0, *, convention: str = "two-sided", n_min=None,
@@ -72,7 +86,22 @@ class DampedCosine(_SunForm):
     with ``S0 = sigma² a / pi`` (two-sided per rad/m), so the variance is ``pi S0 / a``.
     (The denominator is ``(O² - a² - b²)²``: the Fourier transform of that correlation; the
     sign of ``b²`` in some printings does not give it.)
-    ``a``, ``b`` in rad/m.
+
+    Parameters
+    ----------
+    S0 : float
+        Level [m³/rad], > 0.
+    a, b : float
+        Decay and oscillation wavenumbers of the correlation [rad/m] (``a > 0``).
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> round(DampedCosine(S0=2e-6, a=0.3, b=0.8).S(0.0) * 1e6, 6)   # S0/(a² + b²)
+    2.739726
     """
 
     finite_at_zero = True
@@ -91,7 +120,24 @@ class DampedCosine(_SunForm):
 
 class FirstOrderRational(_SunForm):
     """Sun (2013) eq. 7 [sun2013]: ``S(Omega) = S0 / (Omega² + a²)``; two-sided variance
-    ``pi S0 / a``."""
+    ``pi S0 / a``.
+
+    Parameters
+    ----------
+    S0 : float
+        Level, > 0 (``S0 / a²`` is ``S(0)`` [m³/rad]).
+    a : float
+        Corner wavenumber [rad/m], > 0.
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> round(FirstOrderRational(S0=2e-6, a=0.3).S(0.0) * 1e6, 4)    # S0 / a²
+    22.2222
+    """
 
     finite_at_zero = True
 
@@ -107,7 +153,24 @@ class FirstOrderRational(_SunForm):
 
 class SecondOrderRational(_SunForm):
     """Sun (2013) eq. 8 [sun2013]: ``S(Omega) = S0 / (Omega² + a²)²``; two-sided variance
-    ``pi S0/(2a³)``."""
+    ``pi S0/(2a³)``.
+
+    Parameters
+    ----------
+    S0 : float
+        Level, > 0 (``S0 / a⁴`` is ``S(0)`` [m³/rad]).
+    a : float
+        Corner wavenumber [rad/m], > 0.
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> round(SecondOrderRational(S0=2e-6, a=0.3).S(0.0) * 1e6, 2)   # S0 / a⁴
+    246.91
+    """
 
     finite_at_zero = True
 
@@ -127,7 +190,26 @@ class SecondOrderResonant(_SunForm):
 
     With this normalisation ``integral_0^inf S dOmega = sigma²``: the published form is
     one-sided per rad/m, which is therefore this class's default ``convention``.
-    ``sigma`` [m], ``a`` and ``Omega0`` [rad/m].
+
+    Parameters
+    ----------
+    sigma : float
+        Standard deviation of the profile [m], > 0.
+    a : float
+        Damping wavenumber [rad/m], > 0.
+    Omega0 : float
+        Resonant wavenumber [rad/m], > 0.
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> road = SecondOrderResonant(sigma=0.004, a=0.2, Omega0=1.5)
+    >>> bool(np.isclose(road.S(1.5), 0.004 ** 2 / (np.pi * 0.2)))    # the peak
+    True
     """
 
     finite_at_zero = True
@@ -153,6 +235,24 @@ class Gillespie(RoadPSD):
     [m/cycle], ``n_transition`` (``n_t``; Gillespie's ``n0``, a deprecated keyword here, where
     ``n0`` means a reference frequency) the spatial frequency [cycles/m] below which the PSD
     steepens from ``n^-2`` to ``n^-4``.
+
+    Parameters
+    ----------
+    Gs : float
+        Slope-PSD level [m/cycle], > 0.
+    n_transition : float
+        Transition spatial frequency [cycles/m], > 0.
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    At the transition the PSD is twice the slope term, ``2 Gs / (2 pi n_t)²``:
+
+    >>> import numpy as np
+    >>> road = Gillespie(Gs=1e-6, n_transition=0.05)
+    >>> bool(np.isclose(road(0.05), 2e-6 / (2 * np.pi * 0.05) ** 2))
+    True
     """
 
     def __init__(self, Gs: float, n_transition: float = 0.05, *, n_min=None, n_max=None,
@@ -173,6 +273,23 @@ class PiecewisePowerLaw(RoadPSD):
     ``Gd = Gd0 (n/n0)^-w1`` for ``n <= n0``, ``Gd0 (n/n0)^-w2`` for ``n0 < n <= n_max``, and
     0 beyond the cut-off ``n_max`` [cycles/m] (the paper's ``n_b``, a deprecated name).
     ``w1 = w2 = 2`` is ISO 8608; the older ISO draft used ``w1 = 2``, ``w2 = 1.5``.
+
+    Parameters
+    ----------
+    Gd0 : float
+        ``Gd(n0)`` [m³], > 0.
+    n0 : float
+        Break spatial frequency [cycles/m].
+    w1, w2 : float
+        Exponents below and above ``n0``.
+    n_max : float, optional
+        Cut-off [cycles/m].
+
+    Examples
+    --------
+    >>> road = PiecewisePowerLaw(256e-6, w2=1.5, n_max=2.83)
+    >>> road(0.1), round(road(0.4) * 1e6, 6), road(3.0)           # 256e-6 x 4^-1.5 at 0.4
+    (0.000256, 32.0, 0.0)
     """
 
     def __init__(self, Gd0: float, n0: float = 0.1, w1: float = 2.0, w2: float = 1.5,
@@ -196,6 +313,28 @@ class ExponentialPiecewise(_SunForm):
     ``S = A1 exp(-k Omega^p)`` for ``Omega <= Omega1`` and ``A2 (Omega - Omega0)^-q`` beyond.
     Every parameter is positive and the PSD decays, so the second branch's exponent is
     ``-q`` (``Omega0 < Omega1``).
+
+    Parameters
+    ----------
+    A1, k, p : float
+        Level, rate and exponent of the exponential branch (``Omega <= Omega1``).
+    A2, q : float
+        Level and exponent of the power branch.
+    Omega1 : float
+        Wavenumber where the branches meet [rad/m].
+    Omega0 : float
+        Offset of the power branch [rad/m], < ``Omega1``.
+    convention : {"two-sided", "one-sided"}
+        How the published S is normalised (per rad/m).
+    n_min, n_max : float, optional
+        Band limits [cycles/m].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> road = ExponentialPiecewise(A1=1e-5, k=0.5, p=1.0, A2=2e-6, q=2.0, Omega1=1.0)
+    >>> bool(np.isclose(road.S(0.5), 1e-5 * np.exp(-0.25)))
+    True
     """
 
     def __init__(self, A1: float, k: float, p: float, A2: float, q: float, Omega1: float,
