@@ -61,7 +61,6 @@ ALLOWLIST = {
     "randvib.ride": 7,
     "randvib.road.coherence": 9,
     "randvib.road.excitation": 3,
-    "randvib.road.joints": 6,
     "randvib.road.measured": 5,
     "randvib.road.profile": 8,
     "randvib.road.profile_analysis": 2,

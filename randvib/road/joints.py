@@ -79,6 +79,17 @@ class Joints:
     """Periodic joints: slab length ``d`` [m], joint width ``width`` (D) [m], depth ``depth``
     (h) [m], ``shape`` one of :data:`SHAPES` or a callable ``c(x)`` on ``|x| <= D/2``.
 
+    Parameters
+    ----------
+    d : float
+        Slab length (joint spacing) [m], > 0.
+    width : float
+        Joint width D [m], ``0 < width < d``.
+    depth : float
+        Joint depth h [m], > 0.
+    shape : str or callable
+        ``"rectangular"``, ``"parabolic"``, ``"cosine"``, ``"triangular"`` or ``c(x)`` [m].
+
     Examples
     --------
     >>> j = Joints(d=5.0, width=0.03, depth=0.01, shape="rectangular")
@@ -103,14 +114,48 @@ class Joints:
                              f"got {self.shape!r}")
 
     def c(self, x) -> np.ndarray:
-        """Shape function c(x) [m] on one period (0 outside ``|x| <= D/2``)."""
+        """Shape function c(x) [m] on one period (0 outside ``|x| <= D/2``).
+
+        Parameters
+        ----------
+        x : array_like
+            Positions relative to the joint's centre [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            Profile height [m] (negative: a depression).
+
+        Examples
+        --------
+        >>> j = Joints(d=5.0, width=0.3, depth=0.01, shape="rectangular")
+        >>> j.c([0.0, 0.2]).tolist()                  # inside, then outside the 0.3 m joint
+        [-0.01, 0.0]
+        """
         x = np.asarray(x, dtype=float)
         if callable(self.shape):
             return np.where(np.abs(x) <= self.width / 2, self.shape(x), 0.0)
         return SHAPES[self.shape](x, self.width, self.depth)
 
     def profile(self, x) -> np.ndarray:
-        """The periodic profile [m] at positions ``x`` [m] (a joint centred at x = 0)."""
+        """The periodic profile [m] at positions ``x`` [m] (a joint centred at x = 0).
+
+        Parameters
+        ----------
+        x : array_like
+            Positions along the road [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            Profile height [m].
+
+        Examples
+        --------
+        >>> j = Joints(d=5.0, width=0.3, depth=0.01, shape="rectangular")
+        >>> j.profile([0.0, 5.0, 2.5]).tolist()      # joints every 5 m, slab in between
+        [-0.01, -0.01, 0.0]
+        """
         x = np.asarray(x, dtype=float)
         local = (x + self.d / 2) % self.d - self.d / 2
         return self.c(local)
@@ -122,7 +167,26 @@ class Joints:
 
     def coefficients(self, n, *, numeric: bool | None = None) -> np.ndarray:
         """Cosine-series coefficients ``a_n`` [m] (eq. 14); closed form for the named shapes
-        unless ``numeric=True`` (adaptive quadrature of eq. 14a, also used for callables)."""
+        unless ``numeric=True`` (adaptive quadrature of eq. 14a, also used for callables).
+
+        Parameters
+        ----------
+        n : array_like of int
+            Harmonic orders (0, 1, 2, ...).
+        numeric : bool, optional
+            Force the quadrature (default: only for callable shapes).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``a_n`` [m].
+
+        Examples
+        --------
+        >>> j = Joints(d=5.0, width=0.3, depth=0.01, shape="rectangular")
+        >>> round(float(j.coefficients([0])[0]), 6)       # a_0 = -2 S = -2 h D / d
+        -0.0012
+        """
         n = np.atleast_1d(np.asarray(n))
         if numeric is None:
             numeric = callable(self.shape)
@@ -143,11 +207,47 @@ class Joints:
         return a0 * amp
 
     def spectrum(self, n, *, numeric: bool | None = None) -> np.ndarray:
-        """Discrete wavenumber spectrum ``S(Omega_n) = a_n²`` [m²] (eq. 15a)."""
+        """Discrete wavenumber spectrum ``S(Omega_n) = a_n²`` [m²] (eq. 15a).
+
+        Parameters
+        ----------
+        n : array_like of int
+            Harmonic orders.
+        numeric : bool, optional
+            Coefficients by quadrature.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``a_n²`` [m²].
+
+        Examples
+        --------
+        >>> j = Joints(d=5.0, width=0.3, depth=0.01, shape="rectangular")
+        >>> round(float(j.spectrum([0])[0] / j.S ** 2), 6)  # rectangular: 4 S²
+        4.0
+        """
         return self.coefficients(n, numeric=numeric) ** 2
 
     def wavenumbers(self, n) -> np.ndarray:
-        """``Omega_n = 2 pi n / d`` [rad/m]."""
+        """``Omega_n = 2 pi n / d`` [rad/m].
+
+        Parameters
+        ----------
+        n : array_like of int
+            Harmonic orders.
+
+        Returns
+        -------
+        numpy.ndarray
+            Angular wavenumbers [rad/m].
+
+        Examples
+        --------
+        >>> j = Joints(d=5.0, width=0.3, depth=0.01, shape="rectangular")
+        >>> j.wavenumbers([1, 2]).round(4).tolist()       # 2 pi / 5 m, 4 pi / 5 m
+        [1.2566, 2.5133]
+        """
         return 2 * np.pi * np.asarray(n) / self.d
 
 
