@@ -70,6 +70,28 @@ class Profile:
 
     ``track_y`` are the tracks' lateral positions [m] (y to the left). ``n_band`` is the
     spatial-frequency band [cycles/m] the synthesis covered (None for measured profiles).
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Uniformly spaced positions [m], shape (nx,).
+    heights : numpy.ndarray
+        Heights [m], shape (tracks, nx) (or (nx,) for one track).
+    track_y : tuple of float
+        Lateral position of each track [m].
+    n_band : tuple of float, optional
+        Band covered by a synthesis [cycles/m].
+    method : str
+        How the profile was made (``"measured"``, ``"harmonic"``, ...).
+    meta : dict
+        Free-form metadata (file name, units, ...).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> prof = Profile(np.arange(0.0, 10.0, 0.5), np.zeros(20))
+    >>> prof.heights.shape, prof.dx, prof.length
+    ((1, 20), 0.5, 9.5)
     """
 
     x: np.ndarray
@@ -107,20 +129,95 @@ class Profile:
         The returned :class:`Spectrum`'s frequency axis is the spatial frequency ``n``
         [cycles/m] and its data are m³ (m²/(cycle/m)); cross-spectra follow randvib's
         ``E[A conj(B)]`` convention.
+
+        Parameters
+        ----------
+        nperseg : int, optional
+            Samples per Hann segment.
+
+        Returns
+        -------
+        Spectrum
+            One-sided per cycle/m, labels ``track0``, ``track1``, ...
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> prof.welch().labels
+        ('track0',)
         """
         return welch_psd(self.heights, self.dx, nperseg=nperseg,
                          labels=[f"track{j}" for j in range(self.heights.shape[0])])
 
     def iri(self, track: int = 0) -> float:
-        """International Roughness Index of one track [m/km]."""
+        """International Roughness Index of one track [m/km].
+
+        Parameters
+        ----------
+        track : int
+            Track index.
+
+        Returns
+        -------
+        float
+            IRI [m/km] (:func:`randvib.road.iri`).
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> round(prof.iri(), 2)
+        8.74
+        """
         return cast(float, iri(self.heights[track], self.dx))
 
     def iso_class(self, track: int = 0) -> ISOClassEstimate:
-        """ISO 8608 class estimate of one track."""
+        """ISO 8608 class estimate of one track.
+
+        Parameters
+        ----------
+        track : int
+            Track index.
+
+        Returns
+        -------
+        ISOClassEstimate
+            Fitted ``Gd(0.1)`` [m³] and the class (:func:`estimate_iso_class`).
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> prof.iso_class().road_class
+        'C'
+        """
         return estimate_iso_class(self.heights[track], self.dx)
 
     def at(self, s, track: int = 0) -> np.ndarray:
-        """Heights [m] of ``track`` at positions ``s`` [m] (linear interpolation)."""
+        """Heights [m] of ``track`` at positions ``s`` [m] (linear interpolation).
+
+        Parameters
+        ----------
+        s : array_like
+            Positions [m].
+        track : int
+            Track index.
+
+        Returns
+        -------
+        numpy.ndarray
+            Heights [m], shape of ``s``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> Profile(np.array([0.0, 1.0]), np.array([0.0, 0.01])).at([0.5]).tolist()
+        [0.005]
+        """
         return np.interp(s, self.x, self.heights[track])
 
 
@@ -310,14 +407,41 @@ def welch_psd(heights, dx: float, *, nperseg: int | None = None,
 
 @dataclass(frozen=True)
 class ISOClassEstimate:
-    """Fitted ``Gd(n0 = 0.1)`` [m³] (w = 2) of a profile and its ISO 8608 class."""
+    """Fitted ``Gd(n0 = 0.1)`` [m³] (w = 2) of a profile and its ISO 8608 class.
+
+    Parameters
+    ----------
+    Gd0 : float
+        Fitted ``Gd(0.1)`` [m³].
+    road_class : str
+        ISO 8608 class letter.
+    n_band : tuple of float
+        Band the fit used [cycles/m].
+
+    Examples
+    --------
+    >>> est = ISOClassEstimate(2.2e-4, "C", (0.011, 2.83))
+    >>> est.road().Gd0                          # the class mean
+    0.000256
+    """
 
     Gd0: float
     road_class: str
     n_band: tuple[float, float]
 
     def road(self) -> ISO8608:
-        """The ISO 8608 class-mean road of the estimated class."""
+        """The ISO 8608 class-mean road of the estimated class.
+
+        Returns
+        -------
+        ISO8608
+            The class-mean road (no band limits).
+
+        Examples
+        --------
+        >>> ISOClassEstimate(2.2e-4, "C", (0.011, 2.83)).road()
+        ISO8608('C')
+        """
         return ISO8608(self.road_class)
 
 
@@ -329,6 +453,36 @@ def estimate_iso_class(heights, dx: float, *, n_band=(0.011, 2.83),
     0.011–2.83 cycles/m by default, restricted to what the record resolves) by least squares
     in log–log with the slope fixed at -2, i.e. ``log Gd0 = mean(log Gd(n) + 2 log(n/0.1))``
     over log-spaced frequency bins. Returns the value and the class.
+
+    Parameters
+    ----------
+    heights : array_like
+        One track's heights [m], 1-D, sampled every ``dx``.
+    dx : float
+        Sample spacing [m].
+    n_band : tuple of float
+        Fitting band [cycles/m].
+    nperseg : int, optional
+        Welch segment length [samples].
+
+    Returns
+    -------
+    ISOClassEstimate
+        The fitted ``Gd(0.1)`` [m³] and the class.
+
+    Raises
+    ------
+    ValueError
+        If the record resolves no part of the band.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0, 0.05,
+    ...                           rng=1)
+    >>> est = estimate_iso_class(prof.heights[0], prof.dx)
+    >>> est.road_class, round(est.Gd0 * 1e6)                 # class C mean: 256e-6 m³
+    ('C', 224)
     """
     h = check_finite_array("heights", heights, ndim=1)
     spec = welch_psd(h, dx, nperseg=nperseg)
