@@ -44,10 +44,16 @@ def _generate(app) -> None:
     _write(out / "bibliography.rst", bibliography.page())
     nb_dir = src / "notebooks"
     nb_dir.mkdir(exist_ok=True)
-    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        target = nb_dir / nb.name
-        if not target.exists() or target.read_bytes() != nb.read_bytes():
-            shutil.copyfile(nb, target)
+    # the notebooks and their helper modules (executed in this folder when asked to)
+    wanted = sorted([*(ROOT / "notebooks").glob("*.ipynb"), *(ROOT / "notebooks").glob("*.py")])
+    for source in wanted:
+        target = nb_dir / source.name
+        if not target.exists() or target.read_bytes() != source.read_bytes():
+            shutil.copyfile(source, target)
+    for stale in nb_dir.iterdir():        # notebooks that left notebooks/
+        if stale.is_file() and stale.name != "index.rst" and \
+                stale.name not in {p.name for p in wanted}:
+            stale.unlink()
     _write(nb_dir / "index.rst", _notebook_index(sorted((ROOT / "notebooks").glob("*.ipynb"))))
 
 
