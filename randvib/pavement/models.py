@@ -92,7 +92,26 @@ class BeamOnFoundation:
 
     def dynamic_stiffness(self, kappa, Omega) -> np.ndarray:
         """``D(kappa, Omega)`` [N/m²] for wavenumbers ``kappa`` [rad/m] and material
-        frequencies ``Omega`` [rad/s] (broadcast)."""
+        frequencies ``Omega`` [rad/s] (broadcast).
+
+        Parameters
+        ----------
+        kappa : array_like
+            Wavenumbers [rad/m].
+        Omega : array_like
+            Angular frequencies a material point sees [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex dynamic stiffness [N/m²].
+
+        Examples
+        --------
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+        >>> complex(beam.dynamic_stiffness(1.0, 0.0))          # EI kappa⁴ + k
+        (70000000+0j)
+        """
         kappa = np.asarray(kappa, dtype=float)
         Omega = np.asarray(Omega, dtype=float)
         s = np.sign(Omega)
@@ -102,7 +121,26 @@ class BeamOnFoundation:
             + 1j * self.c * Omega
 
     def quantity_factor(self, quantity: str, kappa) -> np.ndarray:
-        """``q(kappa)`` turning deflection into ``quantity`` (see module docstring)."""
+        """``q(kappa)`` turning deflection into ``quantity`` (see module docstring).
+
+        Parameters
+        ----------
+        quantity : str
+            ``"deflection"``, ``"moment"`` or ``"strain"`` (needs ``fibre``).
+        kappa : array_like
+            Wavenumbers [rad/m].
+
+        Returns
+        -------
+        numpy.ndarray
+            The factor: 1, ``EI kappa²`` [N m²] or ``fibre kappa²`` [m].
+
+        Examples
+        --------
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+        >>> beam.quantity_factor("strain", [0.0, 2.0]).tolist()   # fibre kappa²
+        [0.0, 0.4]
+        """
         kappa = np.asarray(kappa, dtype=float)
         if quantity == "deflection":
             return np.ones_like(kappa)
@@ -115,18 +153,66 @@ class BeamOnFoundation:
         raise ValueError(f"quantity: must be 'deflection', 'moment' or 'strain', got {quantity!r}")
 
     def units(self, quantity: str) -> str:
-        """Unit of ``quantity`` per newton of load."""
+        """Unit of ``quantity`` per newton of load.
+
+        Parameters
+        ----------
+        quantity : str
+            ``"deflection"``, ``"moment"`` or ``"strain"``.
+
+        Returns
+        -------
+        str
+            The unit of the follow-up FRF of ``quantity``.
+
+        Examples
+        --------
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+        >>> beam.units("moment")
+        'N m/N'
+        """
         return {"deflection": "m/N", "moment": "N m/N", "strain": "1/N"}[quantity]
 
     def static_deflection(self, x, P: float = 1.0) -> np.ndarray:
         """Hetényi's [hetenyi1946] static solution [m] (Winkler, no shear layer):
-        ``(P beta / 2k) e^{-beta|x|}(cos beta|x| + sin beta|x|)``."""
+        ``(P beta / 2k) e^{-beta|x|}(cos beta|x| + sin beta|x|)``.
+
+        Parameters
+        ----------
+        x : array_like
+            Distances from the load [m].
+        P : float
+            Load [N].
+
+        Returns
+        -------
+        numpy.ndarray
+            Deflection [m], downward positive.
+
+        Examples
+        --------
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+        >>> bool(np.isclose(beam.static_deflection([0.0])[0], beam.beta / (2 * 5e7)))
+        True
+        """
         b = self.beta
         ax = np.abs(np.asarray(x, dtype=float))
         return P * b / (2 * self.k) * np.exp(-b * ax) * (np.cos(b * ax) + np.sin(b * ax))
 
     def length_scale(self) -> float:
-        """Characteristic length 1/beta [m] (used to choose wavenumber grids)."""
+        """Characteristic length 1/beta [m] (used to choose wavenumber grids).
+
+        Returns
+        -------
+        float
+            ``1 / beta = (4 EI / k)^¼`` [m].
+
+        Examples
+        --------
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+        >>> round(beam.length_scale(), 4)
+        1.1247
+        """
         return 1.0 / self.beta
 
 
@@ -211,11 +297,42 @@ class PlateOnFoundation:
         return float((4.0 * self.k * self.D) ** 0.25 / np.sqrt(self.m))
 
     def length_scale(self) -> float:
-        """Characteristic length [m] (radius of relative stiffness)."""
+        """Characteristic length [m] (radius of relative stiffness).
+
+        Returns
+        -------
+        float
+            ``(D / k)^¼`` [m].
+
+        Examples
+        --------
+        >>> plate = PlateOnFoundation(D=5e7, m=500.0, k=5e7, c=1e5, h=0.25)
+        >>> plate.length_scale()
+        1.0
+        """
         return self.radius_of_relative_stiffness
 
     def dynamic_stiffness(self, kx, ky, Omega) -> np.ndarray:
-        """``D(kx, ky, Omega)`` [N/m³] (broadcast)."""
+        """``D(kx, ky, Omega)`` [N/m³] (broadcast).
+
+        Parameters
+        ----------
+        kx, ky : array_like
+            Wavenumbers [rad/m] along and across the road.
+        Omega : array_like
+            Angular frequencies a material point sees [rad/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex dynamic stiffness [N/m³].
+
+        Examples
+        --------
+        >>> plate = PlateOnFoundation(D=5e7, m=500.0, k=5e7, c=1e5, h=0.25)
+        >>> complex(plate.dynamic_stiffness(1.0, 0.0, 0.0))    # D |k|⁴ + k
+        (100000000+0j)
+        """
         kx, ky, Omega = (np.asarray(a, dtype=float) for a in (kx, ky, Omega))
         Dc = self.D * (1.0 + 1j * self.eta * np.sign(Omega))
         return Dc * (kx ** 2 + ky ** 2) ** 2 + self.k - self.m * Omega ** 2 \
@@ -224,7 +341,27 @@ class PlateOnFoundation:
     def quantity_factor(self, quantity: str, kx, ky) -> np.ndarray:
         """``q(kx, ky)``: deflection 1; moments ``Mx = D (kx² + nu ky²)``,
         ``My = D (ky² + nu kx²)``; bottom strains ``eps_x = (h/2) kx²``,
-        ``eps_y = (h/2) ky²``."""
+        ``eps_y = (h/2) ky²``.
+
+        Parameters
+        ----------
+        quantity : str
+            ``"deflection"``, ``"moment_x"``, ``"moment_y"``, ``"strain_x"`` or
+            ``"strain_y"``.
+        kx, ky : array_like
+            Wavenumbers [rad/m].
+
+        Returns
+        -------
+        numpy.ndarray
+            The factor turning deflection into ``quantity``.
+
+        Examples
+        --------
+        >>> plate = PlateOnFoundation(D=5e7, m=500.0, k=5e7, c=1e5, h=0.25)
+        >>> float(plate.quantity_factor("moment_x", 1.0, 0.0))   # D kx²
+        50000000.0
+        """
         kx, ky = np.asarray(kx, dtype=float), np.asarray(ky, dtype=float)
         if quantity == "deflection":
             return np.ones(np.broadcast(kx, ky).shape)
@@ -241,7 +378,24 @@ class PlateOnFoundation:
                          f"or 'strain_y', got {quantity!r}")
 
     def units(self, quantity: str) -> str:
-        """Unit of ``quantity`` per newton of load."""
+        """Unit of ``quantity`` per newton of load.
+
+        Parameters
+        ----------
+        quantity : str
+            A quantity of :meth:`quantity_factor`.
+
+        Returns
+        -------
+        str
+            The unit of its follow-up FRF.
+
+        Examples
+        --------
+        >>> plate = PlateOnFoundation(D=5e7, m=500.0, k=5e7, c=1e5, h=0.25)
+        >>> plate.units("moment_x")
+        'N m/m/N'
+        """
         if quantity == "deflection":
             return "m/N"
         return "N m/m/N" if quantity.startswith("moment") else "1/N"
