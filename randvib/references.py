@@ -122,6 +122,9 @@ REFERENCES: dict[str, str] = {
                     "Applications, Cambridge University Press.",
     "shinozuka1991": 'M. Shinozuka, G. Deodatis (1991), "Simulation of stochastic processes by '
                      'spectral representation", Applied Mechanics Reviews 44(4):191–204.',
+    "davenport1964": 'A. G. Davenport (1964), "Note on the distribution of the largest value '
+                     'of a random function with application to gust loading", Proceedings of '
+                     "the Institution of Civil Engineers 28(2):187–196.",
     # ---- pavement damage
     "asphaltinstitute1982": "The Asphalt Institute (1982), Research and Development of the "
                             "Asphalt Institute's Thickness Design Manual (MS-1), 9th ed., "

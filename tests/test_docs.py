@@ -49,7 +49,6 @@ ALLOWLIST = {
     "randvib.pavement.layered.footprint": 10,
     "randvib.pavement.layered.materials": 7,
     "randvib.pavement.layered.model": 8,
-    "randvib.pavement.moving": 5,
     "randvib.plotting.axes": 3,
     "randvib.plotting.ride": 1,
     "randvib.plotting.spectra": 1,

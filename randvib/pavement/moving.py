@@ -51,6 +51,30 @@ def wavenumber_grid(model, n: int | None = None, kappa_max: float | None = None,
     per axis for the plate) — the implied spatial period ``2 pi / d kappa`` is also made at
     least twice the extent of the requested points plus 30 L (the response must have decayed
     within half a period; :func:`follow_up_frf` checks it).
+
+    Parameters
+    ----------
+    model : BeamOnFoundation or PlateOnFoundation
+        The pavement.
+    n : int, optional
+        Number of points (per axis for the plate).
+    kappa_max : float, optional
+        Half-width of the grid [rad/m].
+    x_extent : float
+        Extent of the observation points [m] (lengthens the implied period).
+
+    Returns
+    -------
+    numpy.ndarray
+        Wavenumbers [rad/m], symmetric about 0 (no point at 0).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
+    >>> k = wavenumber_grid(beam)
+    >>> k.size, bool(np.allclose(k, -k[::-1])), round(float(k.max()) * beam.length_scale(), 3)
+    (4096, True, 39.99)
     """
     kmax, n = _wavenumber_count(model, n, kappa_max, x_extent)
     return (np.arange(n) - n / 2 + 0.5) * (2 * kmax / n)
@@ -245,6 +269,35 @@ class MovingResponse:
     ``mean`` (nx,) from the static loads (eq. 112), ``std`` (nx,) of the dynamic part
     (eq. 122), ``psd`` (nf, nx) one-sided per Hz (eq. 120) on ``f`` [Hz]; ``unit`` of the
     quantity (per newton times N, i.e. m for deflection).
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Observation points along the road, relative to the vehicle [m].
+    y : float
+        Lateral position of the points [m] (plates).
+    f : numpy.ndarray
+        Frequencies [Hz].
+    mean, std : numpy.ndarray
+        Mean and standard deviation at each point [unit], shape (nx,).
+    psd : numpy.ndarray
+        One-sided PSD per Hz [unit²/Hz], shape (nf, nx).
+    quantity, unit : str
+        The quantity and its unit.
+    zero_crossing_rate : numpy.ndarray
+        Mean up-crossing rate of the dynamic part [1/s], shape (nx,).
+
+    Examples
+    --------
+    See :func:`moving_response`.
+
+    >>> import randvib as rv
+    >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
+    >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011,
+    ...                                                              n_max=2.83), 20.0)
+    >>> mr = moving_response(beam, res, x=[0.0, 1.0])
+    >>> mr.psd.shape == (mr.f.size, 2), mr.unit
+    (True, 'm')
     """
 
     x: np.ndarray
@@ -259,13 +312,51 @@ class MovingResponse:
 
     def expected_maximum(self, duration: float) -> np.ndarray:
         """Expected largest value over ``duration`` [s] (Davenport's peak factor
-        ``sqrt(2 ln(nu T)) + 0.5772/sqrt(2 ln(nu T))`` with the zero-crossing rate nu)."""
+        ``sqrt(2 ln(nu T)) + 0.5772/sqrt(2 ln(nu T))`` with the zero-crossing rate nu;
+        Davenport (1964) [davenport1964]).
+
+        Parameters
+        ----------
+        duration : float
+            Exposure time [s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``mean + peak factor x std`` at each point [unit of the quantity].
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
+        >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011,
+        ...                                                              n_max=2.83), 20.0)
+        >>> mr = moving_response(beam, res, x=[0.0, 1.0])
+        >>> np.round(mr.expected_maximum(60.0) * 1e3, 3).tolist()   # mm
+        [0.91, 0.518]
+        """
         nT = np.maximum(self.zero_crossing_rate * duration, np.e)
         a = np.sqrt(2.0 * np.log(nT))
         return self.mean + self.std * (a + 0.5772 / a)
 
     def spectrum(self) -> Spectrum:
-        """The PSDs as a :class:`Spectrum` (auto-spectra only) labelled by position."""
+        """The PSDs as a :class:`Spectrum` (auto-spectra only) labelled by position.
+
+        Returns
+        -------
+        Spectrum
+            One output per point, labelled ``"x=<position>"``.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
+        >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011,
+        ...                                                              n_max=2.83), 20.0)
+        >>> mr = moving_response(beam, res, x=[0.0, 1.0])
+        >>> mr.spectrum().labels
+        ('x=0', 'x=1')
+        """
         labels = [f"x={xx:.4g}" for xx in self.x]
         data = np.zeros((self.f.size, self.x.size, self.x.size))
         idx = np.arange(self.x.size)
@@ -302,6 +393,17 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
     Returns
     -------
     MovingResponse
+        Mean (static loads), standard deviation and PSD at every point.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5)
+    >>> res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011,
+    ...                                                              n_max=2.83), 20.0)
+    >>> mr = moving_response(beam, res, x=[0.0, 1.0])
+    >>> np.round(mr.mean * 1e3, 4).tolist(), np.round(mr.std * 1e3, 4).tolist()   # mm
+    ([0.4365, 0.2468], [0.1274, 0.0725])
     """
     x = check_finite_array("x", np.atleast_1d(x), ndim=1)
     if hasattr(source, "contact_force_spectrum"):       # an Analysis (of randvib.analyze)
