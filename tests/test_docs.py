@@ -59,7 +59,6 @@ ALLOWLIST = {
     "randvib.ride": 7,
     "randvib.road.coherence": 9,
     "randvib.road.excitation": 3,
-    "randvib.road.measured": 5,
     "randvib.road.profile_analysis": 2,
     "randvib.specs": 2,
     "randvib.specs.build": 12,

@@ -46,7 +46,21 @@ def welch_dof(nx: int, nperseg: int, noverlap: int | None = None) -> float:
     """Equivalent chi-square degrees of freedom of a Hann-window Welch estimate.
 
     ``nx`` samples in segments of ``nperseg`` overlapping by ``noverlap`` (default half);
-    see the module docstring (Percival & Walden 1993, eq. 292b).
+    see the module docstring (Percival & Walden 1993, eq. 292b [percival1993]).
+
+    Parameters
+    ----------
+    nx : int
+        Number of samples.
+    nperseg : int
+        Samples per segment.
+    noverlap : int, optional
+        Overlap [samples] (default half a segment).
+
+    Returns
+    -------
+    float
+        Equivalent degrees of freedom.
 
     Examples
     --------
@@ -73,6 +87,30 @@ class SectionPSD:
     ``psd``, ``lower`` and ``upper`` [m³] (one-sided per cycle/m) at ``n`` [cycles/m];
     ``lower``/``upper`` bound the true PSD with probability ``confidence`` per bin;
     ``dof`` is the effective chi-square degrees of freedom; ``iso`` the ISO 8608 class.
+
+    Parameters
+    ----------
+    start, end : float
+        Section limits [m].
+    n : numpy.ndarray
+        Spatial frequencies [cycles/m].
+    psd, lower, upper : numpy.ndarray
+        Estimate and confidence band [m³].
+    dof : float
+        Equivalent degrees of freedom.
+    confidence : float
+        Confidence level of the band.
+    iso : ISOClassEstimate
+        The section's ISO 8608 class.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0, 0.05,
+    ...                           rng=1)
+    >>> sec = section_psd(prof.heights[0], prof.dx, 1000.0)[0]
+    >>> sec.start, sec.end, sec.iso.road_class, round(sec.dof, 1)
+    (0.0, 1000.0, 'C', 34.2)
     """
 
     start: float
@@ -86,7 +124,27 @@ class SectionPSD:
     iso: ISOClassEstimate
 
     def road(self, n_band: tuple[float, float] | None = None) -> MeasuredRoad:
-        """The section's PSD as a road model (:class:`MeasuredRoad`)."""
+        """The section's PSD as a road model (:class:`MeasuredRoad`).
+
+        Parameters
+        ----------
+        n_band : tuple of float, optional
+            Band to use [cycles/m] (default: the resolved band).
+
+        Returns
+        -------
+        MeasuredRoad
+            A road model to analyse vehicles on.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> road = section_psd(prof.heights[0], prof.dx, 1000.0)[0].road()
+        >>> tuple(round(b, 4) for b in road.band)                # cycles/m
+        (0.0195, 9.9902)
+        """
         return MeasuredRoad(self.n, self.psd, n_band=n_band,
                             label=f"section {self.start:.6g}–{self.end:.6g} m")
 
@@ -227,7 +285,35 @@ class MeasuredRoad(RoadPSD):
                      nperseg: int | None = None,
                      n_band: tuple[float, float] | None = None) -> MeasuredRoad:
         """From a :class:`~randvib.road.profile.Profile` (or heights [m] and ``dx`` [m]):
-        the Welch PSD of one track (Hann, 50 %, ``nperseg`` samples per segment)."""
+        the Welch PSD of one track (Hann, 50 %, ``nperseg`` samples per segment).
+
+        Parameters
+        ----------
+        profile : Profile or array_like
+            The profile, or one track's heights [m].
+        dx : float, optional
+            Sample spacing [m] (with a heights array).
+        track : int
+            Track of a :class:`Profile`.
+        nperseg : int, optional
+            Welch segment length [samples].
+        n_band : tuple of float, optional
+            Band to use [cycles/m].
+
+        Returns
+        -------
+        MeasuredRoad
+            The measured road model.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> road = MeasuredRoad.from_profile(prof)
+        >>> round(float(road(0.1)) * 1e6)                         # ~ the class C mean 256
+        257
+        """
         if isinstance(profile, Profile):
             y, dx = profile.heights[track], profile.dx
             label = str(profile.meta.get("source", "measured profile"))
@@ -241,7 +327,30 @@ class MeasuredRoad(RoadPSD):
         return cls(sec.n, sec.psd, n_band=n_band, label=label)
 
     def temporal(self, f, speed: float) -> np.ndarray:
-        """``G(f) = Gd(f/v)/v`` [m²/Hz]; warns when ``f`` leaves the covered band."""
+        """``G(f) = Gd(f/v)/v`` [m²/Hz]; warns when ``f`` leaves the covered band.
+
+        Parameters
+        ----------
+        f : array_like
+            Frequencies [Hz].
+        speed : float
+            Speed [m/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``G(f)`` [m²/Hz] (0 outside the covered band, with a
+            :class:`~randvib.warnings.VarianceTruncationWarning`).
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> prof = rv.road.synthesize(rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 2000.0,
+        ...                           0.05, rng=1)
+        >>> road = MeasuredRoad.from_profile(prof)
+        >>> round(float(road.temporal([2.0], 20.0)[0]) * 1e6, 2)  # ~ Gd0 n0² v / f² = 12.8
+        12.84
+        """
         v = check_speed(speed)
         fa = np.asarray(f, dtype=float)
         fp = fa[fa > 0]
