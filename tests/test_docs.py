@@ -45,7 +45,6 @@ ALLOWLIST = {
     "randvib.cli": 1,
     "randvib.divergence": 2,
     "randvib.indices": 14,
-    "randvib.pavement.damage": 11,
     "randvib.pavement.layered.footprint": 10,
     "randvib.pavement.layered.materials": 7,
     "randvib.pavement.layered.model": 8,

@@ -59,6 +59,12 @@ class FatigueCrackingLaw:
         Published constants (dimensionless strain, modulus in psi).
     name : str
         Source of the constants.
+
+    Examples
+    --------
+    >>> law = FatigueCrackingLaw(0.0796, 3.291, 0.854, "Asphalt Institute (1982) fatigue")
+    >>> law == ASPHALT_INSTITUTE_FATIGUE, law.exponent
+    (True, 3.291)
     """
 
     f1: float
@@ -73,7 +79,25 @@ class FatigueCrackingLaw:
 
     def cycles(self, strain, modulus: float) -> np.ndarray:
         """Allowable repetitions ``N_f`` at tensile strains ``strain`` [-] for an asphalt
-        modulus ``modulus`` [Pa] (converted to psi)."""
+        modulus ``modulus`` [Pa] (converted to psi).
+
+        Parameters
+        ----------
+        strain : array_like
+            Tensile strains [-], >= 0 (0: no damage, ``inf`` repetitions).
+        modulus : float
+            Asphalt modulus ``|E*|`` [Pa].
+
+        Returns
+        -------
+        numpy.ndarray
+            Allowable repetitions [-].
+
+        Examples
+        --------
+        >>> round(float(ASPHALT_INSTITUTE_FATIGUE.cycles(200e-6, 3.0e9)) / 1e6, 3)
+        1.815
+        """
         eps = _strain_array(strain)
         E_psi = check_positive("modulus", modulus) / _PA_PER_PSI
         with np.errstate(divide="ignore"):
@@ -81,7 +105,29 @@ class FatigueCrackingLaw:
                             * E_psi ** -self.f3, np.inf)
 
     def coefficient(self, modulus: float | None) -> float:
-        """``1 / (f1 |E*|^-f3)``: damage per pass is this times ``E[eps_+^f2]``."""
+        """``1 / (f1 |E*|^-f3)``: damage per pass is this times ``E[eps_+^f2]``.
+
+        Parameters
+        ----------
+        modulus : float
+            Asphalt modulus ``|E*|`` [Pa] (required).
+
+        Returns
+        -------
+        float
+            The coefficient [-].
+
+        Raises
+        ------
+        ValueError
+            Without a modulus.
+
+        Examples
+        --------
+        >>> law = ASPHALT_INSTITUTE_FATIGUE
+        >>> bool(np.isclose(law.coefficient(3e9), 1 / float(law.cycles(1.0, 3e9))))
+        True
+        """
         if modulus is None:
             raise ValueError(f"modulus: the {self.name or 'fatigue'} law needs the asphalt "
                              "modulus |E*| [Pa]")
@@ -91,7 +137,20 @@ class FatigueCrackingLaw:
 
 @dataclass(frozen=True)
 class RuttingLaw:
-    """Subgrade rutting ``N_d = f4 eps_c^-f5`` (``eps_c`` compressive, given positive)."""
+    """Subgrade rutting ``N_d = f4 eps_c^-f5`` (``eps_c`` compressive, given positive).
+
+    Parameters
+    ----------
+    f4, f5 : float
+        Published constants (dimensionless strain).
+    name : str
+        Source of the constants.
+
+    Examples
+    --------
+    >>> round(float(ASPHALT_INSTITUTE_RUTTING.cycles(200e-6)) / 1e6, 3)    # million
+    49.593
+    """
 
     f4: float
     f5: float
@@ -103,14 +162,48 @@ class RuttingLaw:
         return self.f5
 
     def cycles(self, strain, modulus: float | None = None) -> np.ndarray:
-        """Allowable repetitions ``N_d`` at compressive strains ``strain`` [-]."""
+        """Allowable repetitions ``N_d`` at compressive strains ``strain`` [-].
+
+        Parameters
+        ----------
+        strain : array_like
+            Compressive strains [-], given positive.
+        modulus : float, optional
+            Not used (the signature of every law).
+
+        Returns
+        -------
+        numpy.ndarray
+            Allowable repetitions [-].
+
+        Examples
+        --------
+        >>> round(float(RuttingLaw(1e-9, 4.0).cycles(1e-3)))       # 1e-9 x 1e12
+        1000
+        """
         eps = _strain_array(strain)
         with np.errstate(divide="ignore"):
             return np.where(eps > 0, self.f4 * np.where(eps > 0, eps, 1.0) ** -self.f5,
                             np.inf)
 
     def coefficient(self, modulus: float | None = None) -> float:
-        """``1 / f4``: damage per pass is this times ``E[eps_+^f5]``."""
+        """``1 / f4``: damage per pass is this times ``E[eps_+^f5]``.
+
+        Parameters
+        ----------
+        modulus : float, optional
+            Not used.
+
+        Returns
+        -------
+        float
+            ``1 / f4`` [-].
+
+        Examples
+        --------
+        >>> round(RuttingLaw(1e-9, 4.0).coefficient())
+        1000000000
+        """
         return 1.0 / self.f4
 
 
@@ -133,6 +226,21 @@ def damage_law(name: str) -> FatigueCrackingLaw | RuttingLaw:
     """A published law by name: ``"asphalt_institute_fatigue"``, ``"shell_fatigue"``,
     ``"asphalt_institute_rutting"``, ``"shell_rutting"`` (50 % reliability),
     ``"shell_rutting_85"``, ``"shell_rutting_95"``.
+
+    Parameters
+    ----------
+    name : str
+        The law's name (case-insensitive).
+
+    Returns
+    -------
+    FatigueCrackingLaw or RuttingLaw
+        The law with its published constants.
+
+    Raises
+    ------
+    ValueError
+        Naming the known laws, for an unknown name.
 
     Examples
     --------
@@ -167,7 +275,20 @@ def _moment_inputs(mean, std, b):
 def gaussian_abs_moment(mean, std, b: float) -> np.ndarray:
     """``E[|X|^b]`` of ``X ~ N(mean, std²)``, exact (Winkelbauer 2012, eq. 18):
 
-    ``std^b 2^(b/2) Gamma((b+1)/2) / sqrt(pi) 1F1(-b/2; 1/2; -mean²/(2 std²))``.
+    ``std^b 2^(b/2) Gamma((b+1)/2) / sqrt(pi) 1F1(-b/2; 1/2; -mean²/(2 std²))``
+    (Winkelbauer (2012) [winkelbauer2012]).
+
+    Parameters
+    ----------
+    mean, std : array_like
+        Mean and standard deviation of ``X`` (broadcast), ``std >= 0``.
+    b : float
+        Exponent, > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The moment, broadcast shape of ``mean`` and ``std``.
 
     Examples
     --------
@@ -190,6 +311,18 @@ def gaussian_positive_moment(mean, std, b: float) -> np.ndarray:
     ``std^b Gamma(b+1) / sqrt(2 pi) exp(-m²/4) D_{-b-1}(-m)`` with ``m = mean/std`` and
     ``D`` the parabolic cylinder function (for ``m > 25``, where ``P(X < 0) < 1e-137``,
     :func:`gaussian_abs_moment`).
+
+    Parameters
+    ----------
+    mean, std : array_like
+        Mean and standard deviation of ``X`` (broadcast), ``std >= 0``.
+    b : float
+        Exponent, > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The moment, broadcast shape of ``mean`` and ``std``.
 
     Examples
     --------
@@ -247,6 +380,18 @@ def power_law_factor(dlc, exponent: float = 4.0) -> np.ndarray:
     """``E[|P/P0|^n]`` for a Gaussian load with dynamic load coefficient ``dlc = std/P0``:
     the damage amplification of an ``n``-th power law (``1 + 6 s² + 3 s⁴`` for ``n = 4``).
 
+    Parameters
+    ----------
+    dlc : array_like
+        Dynamic load coefficients [-], >= 0.
+    exponent : float
+        Power of the law.
+
+    Returns
+    -------
+    numpy.ndarray
+        The amplification [-], shape of ``dlc``.
+
     Examples
     --------
     >>> round(float(power_law_factor(0.2)), 6)        # 1 + 6 (0.04) + 3 (0.0016)
@@ -280,6 +425,18 @@ class PassDamage:
         Dynamic load coefficients ``std(P)/P0`` of the wheel loads.
     exponent : float
         Strain exponent of the law.
+
+    Examples
+    --------
+    See :func:`pass_damage`.
+
+    >>> import numpy as np, randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> res = rv.analyze(rv.vehicles.quarter_car(), road, 20.0, np.geomspace(0.3, 60, 300))
+    >>> beam = rv.pavement.BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
+    >>> r = pass_damage(beam, res, "asphalt_institute_fatigue", modulus=3e9)
+    >>> r.wheels, r.exponent
+    (('W',), 3.291)
     """
 
     law: str
