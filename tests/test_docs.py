@@ -47,7 +47,6 @@ ALLOWLIST = {
     "randvib.indices": 14,
     "randvib.pavement.layered.footprint": 10,
     "randvib.pavement.layered.materials": 7,
-    "randvib.pavement.layered.model": 8,
     "randvib.plotting.axes": 3,
     "randvib.plotting.ride": 1,
     "randvib.plotting.spectra": 1,

@@ -110,7 +110,24 @@ class Layer:
         return self.modulus.static
 
     def lame(self, omega) -> tuple[np.ndarray, np.ndarray]:
-        """``(lambda + 2 mu, mu)`` [Pa] at ``|omega|`` [rad/s] (complex; ``omega >= 0``)."""
+        """``(lambda + 2 mu, mu)`` [Pa] at ``|omega|`` [rad/s] (complex; ``omega >= 0``).
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies [rad/s], >= 0.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            The P-wave modulus ``lambda + 2 mu`` and the shear modulus ``mu`` [Pa].
+
+        Examples
+        --------
+        >>> M, mu = Layer(3e9, 0.35, thickness=0.15).lame(0.0)
+        >>> round(mu.real / 1e9, 4)                        # E / (2 (1 + nu))
+        1.1111
+        """
         E = self.modulus(omega)
         nu = self.nu
         return E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
@@ -174,6 +191,7 @@ class LayeredPavement:
 
     @property
     def n_layers(self) -> int:
+        """Number of layers (the half-space, if any, included)."""
         return len(self.layers)
 
     @property
@@ -203,7 +221,32 @@ class LayeredPavement:
 
     def layer_index(self, layer) -> int:
         """Index of a layer given by index, name or depth ``z`` [m] (float; at an interface
-        the layer above)."""
+        the layer above).
+
+        Parameters
+        ----------
+        layer : int, str or float
+            Index, name, or depth [m].
+
+        Returns
+        -------
+        int
+            The layer's index.
+
+        Raises
+        ------
+        ValueError
+            For an unknown name, an index or a depth out of range.
+        TypeError
+            For another type.
+
+        Examples
+        --------
+        >>> pav = LayeredPavement([Layer(3e9, 0.35, thickness=0.15, density=2350.0, name="AC"),
+        ...                        Layer(200e6, 0.35, density=2000.0, name="base")])
+        >>> pav.layer_index("base"), pav.layer_index(0.2), pav.layer_index(0.15)
+        (1, 1, 0)
+        """
         if isinstance(layer, str):
             names = [lay.name for lay in self.layers]
             if layer not in names:
@@ -222,7 +265,25 @@ class LayeredPavement:
         raise TypeError(f"layer: must be an index, a name or a depth, got {layer!r}")
 
     def lame(self, omega) -> list[tuple[np.ndarray, np.ndarray, float]]:
-        """Per layer ``(lambda + 2 mu, mu, density)`` at ``omega >= 0`` [rad/s]."""
+        """Per layer ``(lambda + 2 mu, mu, density)`` at ``omega >= 0`` [rad/s].
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies [rad/s], >= 0.
+
+        Returns
+        -------
+        list of tuple
+            ``(lambda + 2 mu [Pa], mu [Pa], density [kg/m³] or None)`` per layer.
+
+        Examples
+        --------
+        >>> pav = LayeredPavement([Layer(3e9, 0.35, thickness=0.15, density=2350.0, name="AC"),
+        ...                        Layer(200e6, 0.35, density=2000.0, name="base")])
+        >>> len(pav.lame(0.0)), pav.lame(0.0)[1][2]
+        (2, 2000.0)
+        """
         out = []
         for layer in self.layers:
             M, mu = layer.lame(omega)
@@ -230,14 +291,40 @@ class LayeredPavement:
         return out
 
     def require_density(self) -> None:
-        """Raise unless every layer has a density (dynamic analyses need it)."""
+        """Raise unless every layer has a density (dynamic analyses need it).
+
+        Raises
+        ------
+        ValueError
+            Naming the first layer without a density.
+
+        Examples
+        --------
+        >>> LayeredPavement([Layer(100e6, 0.35)]).require_density()
+        Traceback (most recent call last):
+        ...
+        ValueError: density: layer 0 has none; the dynamic response needs the density of every layer
+        """
         for i, layer in enumerate(self.layers):
             if layer.density is None:
                 raise ValueError(f"density: layer {i} has none; the dynamic response needs "
                                  "the density of every layer")
 
     def shear_speeds(self) -> np.ndarray:
-        """Static shear-wave speeds of the layers [m/s]."""
+        """Static shear-wave speeds of the layers [m/s].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``sqrt(mu / rho)`` per layer [m/s].
+
+        Examples
+        --------
+        >>> pav = LayeredPavement([Layer(3e9, 0.35, thickness=0.15, density=2350.0, name="AC"),
+        ...                        Layer(200e6, 0.35, density=2000.0, name="base")])
+        >>> pav.shear_speeds().round(1).tolist()
+        [687.6, 192.5]
+        """
         self.require_density()
         return np.array([np.sqrt(layer.E / (2 * (1 + layer.nu)) / layer.density)
                          for layer in self.layers])
@@ -253,11 +340,47 @@ class LayeredPavement:
                                                                  strict=True))
 
     def length_scale(self) -> float:
-        """Characteristic length [m]: the footprint's size."""
+        """Characteristic length [m]: the footprint's size.
+
+        Returns
+        -------
+        float
+            The footprint's size [m] (a circle's radius).
+
+        Examples
+        --------
+        >>> pav = LayeredPavement([Layer(3e9, 0.35, thickness=0.15, density=2350.0, name="AC"),
+        ...                        Layer(200e6, 0.35, density=2000.0, name="base")])
+        >>> pav.length_scale()                             # the default 0.15 m footprint
+        0.15
+        """
         return self.footprint.size
 
     def units(self, quantity: str) -> str:
-        """Unit of ``quantity`` per newton of load."""
+        """Unit of ``quantity`` per newton of load.
+
+        Parameters
+        ----------
+        quantity : str
+            ``"deflection"``, ``"strain_x"``, ``"strain_y"`` or ``"strain_z"``.
+
+        Returns
+        -------
+        str
+            The unit of its follow-up FRF.
+
+        Raises
+        ------
+        ValueError
+            For another quantity.
+
+        Examples
+        --------
+        >>> pav = LayeredPavement([Layer(3e9, 0.35, thickness=0.15, density=2350.0, name="AC"),
+        ...                        Layer(200e6, 0.35, density=2000.0, name="base")])
+        >>> pav.units("strain_z")
+        '1/N'
+        """
         if quantity == "deflection":
             return "m/N"
         if quantity in ("strain_x", "strain_y", "strain_z"):
