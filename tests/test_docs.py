@@ -46,7 +46,6 @@ ALLOWLIST = {
     "randvib.divergence": 2,
     "randvib.indices": 14,
     "randvib.pavement.layered.footprint": 10,
-    "randvib.pavement.layered.materials": 7,
     "randvib.plotting.axes": 3,
     "randvib.plotting.ride": 1,
     "randvib.plotting.spectra": 1,

@@ -38,7 +38,14 @@ def _omega(omega) -> np.ndarray:
 
 
 class ComplexModulus:
-    """Base class: ``E(omega)`` [Pa] for ``omega >= 0`` [rad/s]; ``static`` = ``E(0)``."""
+    """Base class: ``E(omega)`` [Pa] for ``omega >= 0`` [rad/s]; ``static`` = ``E(0)``.
+
+    Examples
+    --------
+    >>> E = Hysteretic(3e9, 0.1)
+    >>> isinstance(E, ComplexModulus), E.static, E([0.0, 1.0]).tolist()
+    (True, 3000000000.0, [(3000000000+0j), (3000000000+300000000j)])
+    """
 
     def __call__(self, omega) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -84,6 +91,7 @@ class Hysteretic(ComplexModulus):
 
     @property
     def is_elastic(self) -> bool:
+        """True without a loss factor."""
         return self.loss_factor == 0.0
 
 
@@ -116,6 +124,7 @@ class KelvinVoigt(ComplexModulus):
 
     @property
     def is_elastic(self) -> bool:
+        """True without a retardation time."""
         return self.tau == 0.0
 
 
@@ -149,7 +158,23 @@ class WLF:
         self.reference_temperature = float(reference_temperature)
 
     def log10_shift(self, temperature: float) -> float:
-        """``log10 a_T`` at ``temperature`` [°C]; the reduced frequency is ``f a_T``."""
+        """``log10 a_T`` at ``temperature`` [°C]; the reduced frequency is ``f a_T``.
+
+        Parameters
+        ----------
+        temperature : float
+            Temperature [°C], above ``T_ref - C2``.
+
+        Returns
+        -------
+        float
+            ``log10 a_T`` [-] (negative above the reference temperature).
+
+        Examples
+        --------
+        >>> round(WLF(19.0, 92.0, 21.0).log10_shift(31.0), 4)    # -19 x 10 / 102
+        -1.8627
+        """
         dT = float(temperature) - self.reference_temperature
         if self.C2 + dT <= 0:
             raise ValueError(f"temperature: must exceed T_ref - C2 = "
@@ -178,7 +203,23 @@ class Arrhenius:
         self.reference_temperature = float(reference_temperature)
 
     def log10_shift(self, temperature: float) -> float:
-        """``log10 a_T`` at ``temperature`` [°C]."""
+        """``log10 a_T`` at ``temperature`` [°C].
+
+        Parameters
+        ----------
+        temperature : float
+            Temperature [°C], above absolute zero.
+
+        Returns
+        -------
+        float
+            ``log10 a_T`` [-].
+
+        Examples
+        --------
+        >>> round(float(Arrhenius(200e3, 20.0).log10_shift(30.0)), 4)
+        -1.1755
+        """
         T, T0 = float(temperature) + 273.15, self.reference_temperature + 273.15
         if T <= 0:
             raise ValueError(f"temperature: must be above absolute zero, got {temperature!r}")
@@ -356,7 +397,24 @@ class PowerLawCreep(ComplexModulus):
                f"tau={self.tau:.4g})"
 
     def creep_compliance(self, t) -> np.ndarray:
-        """``D(t)`` [1/Pa] at times ``t`` [s] > 0."""
+        """``D(t)`` [1/Pa] at times ``t`` [s] > 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times [s], > 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Creep compliance [1/Pa].
+
+        Examples
+        --------
+        >>> ac = PowerLawCreep(D0=2.5e-11, D_inf=1e-8, n=0.35, tau=1e3)
+        >>> bool(np.isclose(ac.creep_compliance([1e3])[0], (2.5e-11 + 1e-8) / 2))   # t = tau
+        True
+        """
         t = np.asarray(t, dtype=float)
         return self.D0 + (self.D_inf - self.D0) / (1.0 + (self.tau / t) ** self.n)
 
@@ -381,4 +439,5 @@ class PowerLawCreep(ComplexModulus):
 
     @property
     def static(self) -> float:
+        """Relaxed modulus ``1 / D(inf)`` of the fitted series [Pa]."""
         return 1.0 / (self.D0 + float(self.D_terms.sum()))
