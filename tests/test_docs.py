@@ -45,7 +45,6 @@ ALLOWLIST = {
     "randvib.cli": 1,
     "randvib.divergence": 2,
     "randvib.indices": 14,
-    "randvib.pavement.layered.footprint": 10,
     "randvib.plotting.axes": 3,
     "randvib.plotting.ride": 1,
     "randvib.plotting.spectra": 1,

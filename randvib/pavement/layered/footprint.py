@@ -20,6 +20,11 @@ __all__ = ["CircularFootprint", "RectangularFootprint", "as_footprint"]
 class CircularFootprint:
     """Uniform pressure on a circle of ``radius`` [m].
 
+    Parameters
+    ----------
+    radius : float
+        Contact radius [m], > 0.
+
     Examples
     --------
     >>> fp = CircularFootprint(0.15)
@@ -44,11 +49,48 @@ class CircularFootprint:
         return self.radius
 
     def pressure(self, force: float) -> float:
-        """Contact pressure [Pa] under ``force`` [N]."""
+        """Contact pressure [Pa] under ``force`` [N].
+
+        Parameters
+        ----------
+        force : float
+            Wheel load [N].
+
+        Returns
+        -------
+        float
+            ``force / area`` [Pa].
+
+        Examples
+        --------
+        >>> round(CircularFootprint(0.15).pressure(40e3))
+        565884
+        """
         return float(force) / self.area
 
     def transform(self, k, theta) -> np.ndarray:
-        """``F`` at wavenumber magnitude ``k`` [rad/m] and direction ``theta`` [rad]."""
+        """``F`` at wavenumber magnitude ``k`` [rad/m] and direction ``theta`` [rad].
+
+        The Fourier transform of the pressure distribution normalised to 1 at ``k = 0``:
+        ``2 J1(k a) / (k a)``.
+
+        Parameters
+        ----------
+        k : array_like
+            Wavenumber magnitudes [rad/m].
+        theta : array_like
+            Directions [rad] (no effect: the circle is axisymmetric).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``F`` [-], broadcast shape of ``k`` and ``theta``.
+
+        Examples
+        --------
+        >>> CircularFootprint(0.15).transform([0.0, 10.0], 0.0).round(4).tolist()
+        [1.0, 0.7439]
+        """
         ka = np.asarray(k, dtype=float) * self.radius
         small = np.abs(ka) < 1e-6
         safe = np.where(small, 1.0, ka)
@@ -57,11 +99,19 @@ class CircularFootprint:
 
     @property
     def axisymmetric(self) -> bool:
+        """True: the transform does not depend on the direction."""
         return True
 
 
 class RectangularFootprint:
     """Uniform pressure on a ``length`` x ``width`` rectangle [m] (length along x).
+
+    Parameters
+    ----------
+    length : float
+        Contact length along the road [m], > 0.
+    width : float
+        Contact width [m], > 0.
 
     Examples
     --------
@@ -79,16 +129,57 @@ class RectangularFootprint:
 
     @property
     def area(self) -> float:
+        """Contact area [m²]."""
         return self.length * self.width
 
     @property
     def size(self) -> float:
+        """Largest half-dimension [m]."""
         return 0.5 * max(self.length, self.width)
 
     def pressure(self, force: float) -> float:
+        """Contact pressure [Pa] under ``force`` [N].
+
+        Parameters
+        ----------
+        force : float
+            Wheel load [N].
+
+        Returns
+        -------
+        float
+            ``force / area`` [Pa].
+
+        Examples
+        --------
+        >>> RectangularFootprint(0.2, 0.3).pressure(30e3)
+        500000.0
+        """
         return float(force) / self.area
 
     def transform(self, k, theta) -> np.ndarray:
+        """``F`` at wavenumber magnitude ``k`` [rad/m] and direction ``theta`` [rad]:
+        ``[sin(k_x L/2) / (k_x L/2)] [sin(k_y W/2) / (k_y W/2)]``, ``k_x = k cos(theta)``.
+
+        Parameters
+        ----------
+        k : array_like
+            Wavenumber magnitudes [rad/m].
+        theta : array_like
+            Directions [rad] from the x axis.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``F`` [-], broadcast shape of ``k`` and ``theta``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> fp = RectangularFootprint(0.2, 0.3)
+        >>> float(fp.transform(0.0, 0.0)), float(fp.transform(2 * np.pi / 0.2, 0.0)) < 1e-15
+        (1.0, True)
+        """
         k = np.asarray(k, dtype=float)
         theta = np.asarray(theta, dtype=float)
         return (np.sinc(k * np.cos(theta) * self.length / (2 * np.pi))
@@ -96,6 +187,7 @@ class RectangularFootprint:
 
     @property
     def axisymmetric(self) -> bool:
+        """False: the transform depends on the direction."""
         return False
 
 
