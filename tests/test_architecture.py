@@ -60,6 +60,7 @@ def layer_of(module: str) -> str:
         return "Analysis"     # the time-vs-frequency cross-check (and the facade that
         #                       exports it) uses analyze()
     table = {"_validate": "Base", "_workspace": "Base", "_atomic": "Base", "_budget": "Base",
+             "_threads": "Base", "_lazy": "Base",
              "warnings": "Base", "spectra": "Spectrum", "spectral_storage": "Spectrum",
              "truncation": "Spectrum", "estimate": "Spectrum", "vehicle": "Vehicle",
              "vehicles": "Vehicle", "road": "Road", "timedomain": "TimeDomain",
@@ -68,6 +69,9 @@ def layer_of(module: str) -> str:
              "fatigue": "Analysis", "divergence": "Analysis", "periodic": "Analysis",
              "active": "Analysis", "nonlinear": "Analysis",
              "sweep": "Studies", "batched": "Studies", "sweep_result": "Studies",
+             "_memo": "Base", "gradients": "Studies", "evaluator": "Studies",
+             "optimize": "Studies", "pareto": "Studies", "duty_cycle": "Studies",
+             "constraints": "Studies", "sweep_plots": "Studies",
              "cli": "Face", "specs": "Face",
              "report": "Face", "plotting": "Face", "__init__": "Face", "_version": "Base",
              "references": "Base"}
