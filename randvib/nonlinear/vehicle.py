@@ -233,8 +233,8 @@ class NonlinearVehicle:
         ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
         >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
         >>> res = car.linearize(road, 20.0)
-        >>> res.gains["stroke.W"].c, res.iterations
-        (15000.0, 2)
+        >>> res.gains["stroke.W"].c, bool(res.history[-1].change < 1e-8)
+        (15000.0, True)
         """
         from .linearization import linearize
 
