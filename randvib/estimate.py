@@ -14,9 +14,7 @@ faster than one broadcast ``csd`` call, with the same result to round-off.
 
 References
 ----------
-P. D. Welch (1967), "The use of fast Fourier transform for the estimation of power spectra: a
-method based on time averaging over short, modified periodograms", IEEE Transactions on Audio
-and Electroacoustics 15(2):70–73 [welch1967].
+Welch (1967) [welch1967].
 """
 
 from __future__ import annotations
@@ -35,6 +33,20 @@ __all__ = ["default_nperseg", "welch_spectrum"]
 def default_nperseg(n: int, fraction: int = 8, minimum: int = 16) -> int:
     """The largest power of two not above ``n / fraction`` (at least ``minimum``), capped at
     ``n``: segments short enough for about ``2 fraction - 1`` averages.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples of the record.
+    fraction : int
+        The segment is at most ``n / fraction`` samples long.
+    minimum : int
+        Shortest segment [samples] (unless the record itself is shorter).
+
+    Returns
+    -------
+    int
+        Segment length [samples] for Welch's method.
 
     Examples
     --------

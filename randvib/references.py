@@ -101,6 +101,69 @@ REFERENCES: dict[str, str] = {
                   "Annals of the Institute of Statistical Mathematics 3(1):2–6.",
     "huang2004": "Y. H. Huang (2004), Pavement Analysis and Design, 2nd ed., Pearson Prentice "
                  "Hall.",
+    # ---- fatigue
+    "basquin1910": 'O. H. Basquin (1910), "The exponential law of endurance tests", '
+                   "Proceedings of the ASTM 10:625–630.",
+    "bendat1964": 'J. S. Bendat (1964), "Probability functions for random responses", NASA '
+                  "CR-33.",
+    "zorman2023": 'A. Zorman, J. Slavič, M. Boltežar (2023), "Vibration fatigue by spectral '
+                  'methods — a review with open-source support", Mechanical Systems and Signal '
+                  "Processing 190:110149 (the FLife package).",
+    "goodman1899": "J. Goodman (1899), Mechanics Applied to Engineering, Longmans, London.",
+    "gerber1874": 'W. Gerber (1874), "Bestimmung der zulässigen Spannungen in '
+                  'Eisenconstructionen", Zeitschrift des Bayerischen Architekten- und '
+                  "Ingenieur-Vereins 6:101–110.",
+    "walker1970": 'K. Walker (1970), "The effect of stress ratio during crack propagation and '
+                  'fatigue for 2024-T3 and 7075-T6 aluminum", ASTM STP 462, 1–14.',
+    "dowling2009": 'N. E. Dowling, C. A. Calhoun, A. Arcari (2009), "Mean stress effects in '
+                   'stress-life fatigue and the Walker equation", Fatigue & Fracture of '
+                   "Engineering Materials & Structures 32(3):163–179.",
+    # ---- road profiles and roughness indices
+    "sayers1989": 'M. W. Sayers (1989), "Two quarter-car models for defining road roughness: '
+                  'IRI and HRI", Transportation Research Record 1215:165–172.',
+    "sayers1996": 'M. W. Sayers, S. M. Karamihas (1996), "Estimation of rideability by '
+                  'analyzing longitudinal road profile", Transportation Research Record '
+                  "1536:110–116.",
+    "percival1993": "D. B. Percival, A. T. Walden (1993), Spectral Analysis for Physical "
+                    "Applications, Cambridge University Press.",
+    "shinozuka1991": 'M. Shinozuka, G. Deodatis (1991), "Simulation of stochastic processes by '
+                     'spectral representation", Applied Mechanics Reviews 44(4):191–204.',
+    "davenport1964": 'A. G. Davenport (1964), "Note on the distribution of the largest value '
+                     'of a random function with application to gust loading", Proceedings of '
+                     "the Institution of Civil Engineers 28(2):187–196.",
+    # ---- pavement damage
+    "asphaltinstitute1982": "The Asphalt Institute (1982), Research and Development of the "
+                            "Asphalt Institute's Thickness Design Manual (MS-1), 9th ed., "
+                            "Research Report 82-2.",
+    "claussen1977": 'A. I. M. Claussen, J. M. Edwards, P. Sommer, P. Ugé (1977), "Asphalt '
+                    'pavement design — the Shell method", Proceedings of the 4th International '
+                    "Conference on the Structural Design of Asphalt Pavements, Ann Arbor, 39–74.",
+    "winkelbauer2012": 'A. Winkelbauer (2012), "Moments and absolute moments of the normal '
+                       'distribution", arXiv:1209.4340.',
+    # ---- layered (visco)elastic pavements
+    "rayleigh1885": 'Lord Rayleigh (1885), "On waves propagated along the plane surface of an '
+                    'elastic solid", Proceedings of the London Mathematical Society 17:4–11.',
+    "burmister1945": 'D. M. Burmister (1945), "The general theory of stresses and displacements '
+                     'in layered systems", Journal of Applied Physics 16:89–94, 126–127, '
+                     "296–302.",
+    "timoshenko1970": "S. P. Timoshenko, J. N. Goodier (1970), Theory of Elasticity, 3rd ed., "
+                      "McGraw-Hill.",
+    "ferry1980": "J. D. Ferry (1980), Viscoelastic Properties of Polymers, 3rd ed., Wiley.",
+    "witczak1996": 'M. W. Witczak, O. A. Fonseca (1996), "Revised predictive model for dynamic '
+                   '(complex) modulus of asphalt mixtures", Transportation Research Record '
+                   "1540:15–23.",
+    "booij1982": 'J. C. Booij, G. P. J. M. Thoone (1982), "Generalization of Kramers-Kronig '
+                 'transforms and some approximations of relations between viscoelastic '
+                 'quantities", Rheologica Acta 21:15–24.',
+    "park1999": 'S. W. Park, R. A. Schapery (1999), "Methods of interconversion between linear '
+                'viscoelastic material functions. Part I", International Journal of Solids and '
+                "Structures 36:1653–1675.",
+    "levenberg2016": 'E. Levenberg (2016), "Viscoelastic pavement modeling with a spreadsheet", '
+                     "Proceedings of the 8th International Conference on Maintenance and "
+                     "Rehabilitation of Pavements (MAIREPAV8), Singapore, 746–755.",
+    "skar2020": 'A. Skar, S. Andersen (2020), "ALVA: An adaptive MATLAB package for layered '
+                'viscoelastic analysis", Journal of Open Source Software 5(55):2548, '
+                "doi:10.21105/joss.02548.",
     # ---- cited by the teaching notebooks
     "kenney1954": 'J. T. Kenney (1954), "Steady-state vibrations of beam on elastic foundation '
                   'for moving load", Journal of Applied Mechanics 21(4):359–364.',
@@ -113,8 +176,6 @@ REFERENCES: dict[str, str] = {
                  "Lisse.",
     "bendat2010": "J. S. Bendat, A. G. Piersol (2010), Random Data: Analysis and Measurement "
                   "Procedures, 4th ed., Wiley.",
-    "burmister1945": 'D. M. Burmister (1945), "The general theory of stresses and displacements '
-                     'in layered systems", Journal of Applied Physics 16:89–94, 126–127, 296–302.',
     "kraft1988": 'D. Kraft (1988), "A software package for sequential quadratic programming", '
                  "Technical Report DFVLR-FB 88-28, DFVLR, Institut für Dynamik der Flugsysteme, "
                  "Oberpfaffenhofen.",
@@ -122,7 +183,28 @@ REFERENCES: dict[str, str] = {
 
 
 def cite(key: str) -> str:
-    """The full citation of ``key`` (``KeyError`` naming the known keys if unknown)."""
+    """The full citation of ``key``.
+
+    Parameters
+    ----------
+    key : str
+        A key of :data:`REFERENCES`, e.g. ``"sun2013"``.
+
+    Returns
+    -------
+    str
+        Authors (year), title, venue.
+
+    Raises
+    ------
+    KeyError
+        Naming the known keys, if ``key`` is not one of them.
+
+    Examples
+    --------
+    >>> cite("iso2631")[:15]
+    'ISO 2631-1:1997'
+    """
     try:
         return REFERENCES[key]
     except KeyError:

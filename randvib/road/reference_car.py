@@ -9,14 +9,13 @@ built on them are in :mod:`randvib.road.iri` (IRI, MRI, HRI) and :mod:`randvib.r
 
 References
 ----------
-M. W. Sayers (1995), "On the calculation of International Roughness Index from longitudinal
-road profile", Transportation Research Record 1501, 1–12 [sayers1995]; ASTM E1926-08
-[astm_e1926].
+Sayers (1995) [sayers1995]; ASTM E1926-08 [astm_e1926].
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import signal
@@ -107,6 +106,28 @@ class SegmentIRI:
 
     ``iri`` in m/km; ``overall`` is the IRI of the whole run. The last segment is shorter
     than ``segment_length`` when the profile does not end on a segment boundary.
+
+    Parameters
+    ----------
+    start, end : numpy.ndarray
+        Segment limits [m], shape (nseg,).
+    iri : numpy.ndarray
+        IRI of each segment [m/km], shape (nseg,).
+    overall : float
+        IRI of the whole run [m/km].
+    segment_length : float
+        The nominal segment length [m].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from randvib.road import iri
+    >>> y = 0.002 * np.sin(2 * np.pi * np.arange(0.0, 250.0, 0.1) / 8.0)
+    >>> seg = iri(y, 0.1, 100.0)
+    >>> len(seg), seg.start.tolist(), np.round(seg.length, 1).tolist()
+    (3, [0.0, 100.0, 200.0], [100.0, 100.0, 49.9])
+    >>> np.round(seg.iri, 4).tolist(), round(seg.overall, 4)          # m/km
+    ([1.1735, 1.1763, 1.1695], 1.1738)
     """
 
     start: np.ndarray
@@ -277,7 +298,7 @@ def segment_averages(run: CarRun, segment_length: float | None, power: int,
     cut by a boundary shared by length.
     """
     value = run.values(power) * run.h
-    overall = mean_power(value.sum(), run.h.sum(), power)
+    overall: Any = mean_power(value.sum(), run.h.sum(), power)
     if segment_length is None:
         return overall, None
     L = check_positive("segment_length", segment_length)

@@ -55,6 +55,21 @@ class WheelInputs:
         given profile).
     n_band : tuple of float
         Spatial-frequency band the inputs hold [cycles/m].
+
+    Examples
+    --------
+    Two wheels 2.6 m apart on one track at 20 m/s: the rear wheel sees the front wheel's
+    road 0.13 s (13 steps) later — the wheelbase delay:
+
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.05, n_max=2.0)
+    >>> inp = rv.road.wheel_inputs(road, [("F", 1.2, 0.0), ("R", -1.4, 0.0)], 20.0, 1000,
+    ...                            0.01, rng=1)
+    >>> inp.heights.shape, inp.wheel_names
+    ((1000, 2), ('F', 'R'))
+    >>> bool(np.allclose(inp.heights[13:, 1], inp.heights[:-13, 0], atol=1e-12))
+    True
     """
 
     heights: np.ndarray
@@ -92,10 +107,10 @@ def _positions(wheels: Sequence) -> tuple[tuple[str, ...], np.ndarray, np.ndarra
         else:
             raise TypeError(f"wheels: entry {j} must have .x and .y or be (name, x, y), "
                             f"got {w!r}")
-    xy = np.array(xy, dtype=float)
-    if not np.all(np.isfinite(xy)):
-        raise ValueError(f"wheels: positions must be finite, got {xy.tolist()}")
-    return tuple(names), xy[:, 0], xy[:, 1]
+    pos = np.array(xy, dtype=float)
+    if not np.all(np.isfinite(pos)):
+        raise ValueError(f"wheels: positions must be finite, got {pos.tolist()}")
+    return tuple(names), pos[:, 0], pos[:, 1]
 
 
 @dataclass(frozen=True)
@@ -263,4 +278,5 @@ def profile_inputs(profile: Profile, wheels: Sequence, speed: float, nt: int,
     slopes = np.column_stack([np.interp(s + d, profile.x, gradient[k])
                               for d, k in zip(ahead, track, strict=True)])
     band = profile.n_band or (1.0 / profile.length, 0.5 / profile.dx)
-    return WheelInputs(heights, slopes, v, run.dt, run.names, profile, tuple(band))
+    return WheelInputs(heights, slopes, v, run.dt, run.names, profile,
+                       (float(band[0]), float(band[1])))

@@ -9,17 +9,12 @@ so ``lambda*`` and ``mu*`` scale with ``E*`` (the correspondence principle).
 
 References
 ----------
-.. [1] J. D. Ferry, *Viscoelastic Properties of Polymers*, 3rd ed., Wiley, 1980 (WLF shift).
-.. [2] M. W. Witczak, O. A. Fonseca, "Revised predictive model for dynamic (complex) modulus
-   of asphalt mixtures", Transp. Res. Rec. 1540 (1996) 15-23 (sigmoidal master curve).
-.. [3] J. C. Booij, G. P. J. M. Thoone, "Generalization of Kramers-Kronig transforms and
-   some approximations of relations between viscoelastic quantities", Rheol. Acta 21 (1982)
-   15-24 (phase angle from the slope of the modulus).
-.. [4] S. W. Park, R. A. Schapery, "Methods of interconversion between linear viscoelastic
-   material functions. Part I", Int. J. Solids Struct. 36 (1999) 1653-1675 (Prony fits).
-.. [5] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", Proc. 8th Int.
-   Conf. on Maintenance and Rehabilitation of Pavements (MAIREPAV8), 2016, 746-755
-   (the sigmoidal creep compliance of :class:`PowerLawCreep`).
+* Ferry (1980) [ferry1980]: the Williams–Landel–Ferry shift.
+* Witczak & Fonseca (1996) [witczak1996]: the sigmoidal master curve.
+* Booij & Thoone (1982) [booij1982]: the phase angle from the slope of the modulus.
+* Park & Schapery (1999) [park1999]: Prony-series fits.
+* Levenberg (2016) [levenberg2016]: the sigmoidal creep compliance of
+  :class:`PowerLawCreep`.
 """
 
 from __future__ import annotations
@@ -43,7 +38,14 @@ def _omega(omega) -> np.ndarray:
 
 
 class ComplexModulus:
-    """Base class: ``E(omega)`` [Pa] for ``omega >= 0`` [rad/s]; ``static`` = ``E(0)``."""
+    """Base class: ``E(omega)`` [Pa] for ``omega >= 0`` [rad/s]; ``static`` = ``E(0)``.
+
+    Examples
+    --------
+    >>> E = Hysteretic(3e9, 0.1)
+    >>> isinstance(E, ComplexModulus), E.static, E([0.0, 1.0]).tolist()
+    (True, 3000000000.0, [(3000000000+0j), (3000000000+300000000j)])
+    """
 
     def __call__(self, omega) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -89,6 +91,7 @@ class Hysteretic(ComplexModulus):
 
     @property
     def is_elastic(self) -> bool:
+        """True without a loss factor."""
         return self.loss_factor == 0.0
 
 
@@ -121,11 +124,13 @@ class KelvinVoigt(ComplexModulus):
 
     @property
     def is_elastic(self) -> bool:
+        """True without a retardation time."""
         return self.tau == 0.0
 
 
 class WLF:
-    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)`` [1]_.
+    """Williams–Landel–Ferry shift ``log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref)``
+    (Ferry (1980) [ferry1980]).
 
     Parameters
     ----------
@@ -138,7 +143,7 @@ class WLF:
 
     References
     ----------
-    .. [1] J. D. Ferry, *Viscoelastic Properties of Polymers*, 3rd ed., Wiley, 1980.
+    Ferry (1980) [ferry1980].
 
     Examples
     --------
@@ -153,7 +158,23 @@ class WLF:
         self.reference_temperature = float(reference_temperature)
 
     def log10_shift(self, temperature: float) -> float:
-        """``log10 a_T`` at ``temperature`` [°C]; the reduced frequency is ``f a_T``."""
+        """``log10 a_T`` at ``temperature`` [°C]; the reduced frequency is ``f a_T``.
+
+        Parameters
+        ----------
+        temperature : float
+            Temperature [°C], above ``T_ref - C2``.
+
+        Returns
+        -------
+        float
+            ``log10 a_T`` [-] (negative above the reference temperature).
+
+        Examples
+        --------
+        >>> round(WLF(19.0, 92.0, 21.0).log10_shift(31.0), 4)    # -19 x 10 / 102
+        -1.8627
+        """
         dT = float(temperature) - self.reference_temperature
         if self.C2 + dT <= 0:
             raise ValueError(f"temperature: must exceed T_ref - C2 = "
@@ -182,7 +203,23 @@ class Arrhenius:
         self.reference_temperature = float(reference_temperature)
 
     def log10_shift(self, temperature: float) -> float:
-        """``log10 a_T`` at ``temperature`` [°C]."""
+        """``log10 a_T`` at ``temperature`` [°C].
+
+        Parameters
+        ----------
+        temperature : float
+            Temperature [°C], above absolute zero.
+
+        Returns
+        -------
+        float
+            ``log10 a_T`` [-].
+
+        Examples
+        --------
+        >>> round(float(Arrhenius(200e3, 20.0).log10_shift(30.0)), 4)
+        -1.1755
+        """
         T, T0 = float(temperature) + 273.15, self.reference_temperature + 273.15
         if T <= 0:
             raise ValueError(f"temperature: must be above absolute zero, got {temperature!r}")
@@ -205,7 +242,8 @@ class PronySeries(ComplexModulus):
 
     ``E*(omega) = E_inf + sum E_i (i omega a_T tau_i) / (1 + i omega a_T tau_i)``,
 
-    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` [4]_.
+    with the time–temperature shift ``a_T`` of ``shift`` at ``temperature`` (Park & Schapery
+    (1999) [park1999]).
 
     Parameters
     ----------
@@ -221,7 +259,7 @@ class PronySeries(ComplexModulus):
 
     References
     ----------
-    .. [4] S. W. Park, R. A. Schapery, Int. J. Solids Struct. 36 (1999) 1653-1675.
+    Park & Schapery (1999) [park1999].
 
     Examples
     --------
@@ -251,13 +289,14 @@ class PronySeries(ComplexModulus):
 
 
 class SigmoidalMasterCurve(ComplexModulus):
-    """Sigmoidal dynamic-modulus master curve with a time–temperature shift [2]_:
+    """Sigmoidal dynamic-modulus master curve with a time–temperature shift (Witczak &
+    Fonseca (1996) [witczak1996]):
 
     ``log10 |E*| = delta + alpha / (1 + exp(beta - gamma log10 f_r))``, ``f_r = f a_T`` [Hz],
 
     (``|E*|`` in pascals; ``10^delta`` is the low-frequency and ``10^(delta + alpha)`` the
     glassy asymptote), with the phase angle from the slope of the master curve,
-    ``phi = (pi/2) d log|E*| / d log f`` (Booij & Thoone [3]_), so
+    ``phi = (pi/2) d log|E*| / d log f`` (Booij & Thoone (1982) [booij1982]), so
     ``E* = |E*| e^{i phi}``. The approximation is consistent with causality to first order;
     ``omega = 0`` gives the lower asymptote.
 
@@ -273,8 +312,7 @@ class SigmoidalMasterCurve(ComplexModulus):
 
     References
     ----------
-    .. [2] M. W. Witczak, O. A. Fonseca, Transp. Res. Rec. 1540 (1996) 15-23.
-    .. [3] J. C. Booij, G. P. J. M. Thoone, Rheol. Acta 21 (1982) 15-24.
+    Witczak & Fonseca (1996) [witczak1996]; Booij & Thoone (1982) [booij1982].
 
     Examples
     --------
@@ -311,12 +349,13 @@ class SigmoidalMasterCurve(ComplexModulus):
 
 
 class PowerLawCreep(ComplexModulus):
-    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)`` [5]_.
+    """Sigmoidal creep compliance ``D(t) = D0 + (D_inf - D0) / (1 + (tau / t)^n)``
+    (Levenberg (2016) [levenberg2016]).
 
     The complex modulus is ``1 / D*(omega)`` with ``D*`` of a generalized Kelvin–Voigt
     series fitted to ``D(t)`` (non-negative least squares at collocation times, one
-    retardation time per half decade; Park & Schapery [4]_), so it is causal and exact for
-    the fitted series; the fit error is reported in ``fit_error`` (max relative, on D(t)).
+    retardation time per half decade; Park & Schapery (1999) [park1999]), so it is causal and
+    exact for the fitted series; the fit error is reported in ``fit_error`` (max relative, on D(t)).
 
     Parameters
     ----------
@@ -331,8 +370,7 @@ class PowerLawCreep(ComplexModulus):
 
     References
     ----------
-    .. [4] S. W. Park, R. A. Schapery, Int. J. Solids Struct. 36 (1999) 1653-1675.
-    .. [5] E. Levenberg, "Viscoelastic pavement modeling with a spreadsheet", MAIREPAV8, 2016.
+    Park & Schapery (1999) [park1999]; Levenberg (2016) [levenberg2016].
 
     Examples
     --------
@@ -359,7 +397,24 @@ class PowerLawCreep(ComplexModulus):
                f"tau={self.tau:.4g})"
 
     def creep_compliance(self, t) -> np.ndarray:
-        """``D(t)`` [1/Pa] at times ``t`` [s] > 0."""
+        """``D(t)`` [1/Pa] at times ``t`` [s] > 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times [s], > 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Creep compliance [1/Pa].
+
+        Examples
+        --------
+        >>> ac = PowerLawCreep(D0=2.5e-11, D_inf=1e-8, n=0.35, tau=1e3)
+        >>> bool(np.isclose(ac.creep_compliance([1e3])[0], (2.5e-11 + 1e-8) / 2))   # t = tau
+        True
+        """
         t = np.asarray(t, dtype=float)
         return self.D0 + (self.D_inf - self.D0) / (1.0 + (self.tau / t) ** self.n)
 
@@ -384,4 +439,5 @@ class PowerLawCreep(ComplexModulus):
 
     @property
     def static(self) -> float:
+        """Relaxed modulus ``1 / D(inf)`` of the fitted series [Pa]."""
         return 1.0 / (self.D0 + float(self.D_terms.sum()))
