@@ -105,7 +105,4 @@ html_css_files = ["randvib.css"]
 
 # ---- docstrings of modules other work is still changing: their reST warnings are listed at
 # the end of the build but do not fail -W (TODO: fix them and empty this list)
-randvib_lenient_docstrings = [
-    "randvib/timedomain/newmark.py",
-    "randvib/vehicle/model.py",
-]
+randvib_lenient_docstrings: list[str] = []

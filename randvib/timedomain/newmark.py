@@ -72,13 +72,13 @@ class NewmarkResult:
 class NewmarkConstants:
     """The coefficients of a Newmark step of ``dt`` [s] with parameters ``beta``, ``gamma``.
 
-    With ``du = u_{i+1} - u_i`` the step reads (module docstring)
+    With ``du = u_{i+1} - u_i`` the step reads (module docstring)::
 
         (K + c0 C + m0 M) u_{i+1} = p_{i+1} + M (m0 u_i + m1 v_i + m2 a_i)
                                             + C (c0 u_i + c1 v_i + c2 a_i),
         a_{i+1} = m0 du - m1 v_i - m2 a_i,      v_{i+1} = c0 du - c1 v_i - c2 a_i,
 
-    ``(m0, m1, m2) = (1/(beta dt²), 1/(beta dt), 1/(2 beta) - 1)`` and
+    with ``(m0, m1, m2) = (1/(beta dt²), 1/(beta dt), 1/(2 beta) - 1)`` and
     ``(c0, c1, c2) = (gamma/(beta dt), gamma/beta - 1, dt (gamma/(2 beta) - 1))``: the same
     six numbers build the effective load and advance the velocity and acceleration.
     """

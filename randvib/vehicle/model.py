@@ -56,6 +56,8 @@ class VehicleModel:
     factory : callable or None
         The library function that built the model (``model.replace(...)`` rebuilds with it).
 
+    Notes
+    -----
     A model is immutable: its arrays are read-only and its attributes cannot be reassigned, so
     the modal forms and modes it caches can never go stale. Change a library model with
     :meth:`replace`.
