@@ -224,8 +224,9 @@ def html(tmp_path_factory):
     command (``.ci/run``), else a fresh ``python -m sphinx -W`` build here."""
     prebuilt = os.environ.get("RANDVIB_DOCS_HTML")
     if prebuilt:
-        assert (Path(prebuilt) / "index.html").exists(), f"RANDVIB_DOCS_HTML={prebuilt}: no site"
-        return Path(prebuilt)
+        site = Path(prebuilt).resolve()          # (a relative path: from the working directory)
+        assert (site / "index.html").exists(), f"RANDVIB_DOCS_HTML={prebuilt}: no site"
+        return site
     if importlib.util.find_spec("sphinx") is None or importlib.util.find_spec("myst_nb") is None:
         pytest.skip('sphinx/myst-nb not installed (pip install -e ".[docs]")')
     out = tmp_path_factory.mktemp("html")
