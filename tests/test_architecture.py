@@ -60,6 +60,7 @@ def layer_of(module: str) -> str:
         return "Analysis"     # the time-vs-frequency cross-check (and the facade that
         #                       exports it) uses analyze()
     table = {"_validate": "Base", "_workspace": "Base", "_atomic": "Base", "_budget": "Base",
+             "gaussian": "Base",
              "_threads": "Base", "_lazy": "Base",
              "warnings": "Base", "spectra": "Spectrum", "spectral_storage": "Spectrum",
              "truncation": "Spectrum", "estimate": "Spectrum", "vehicle": "Vehicle",

@@ -20,10 +20,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate
 
 from .._validate import check_positive
-from .gaussian import normal_cdf, normal_pdf
+from ..gaussian import gaussian_positive_moment, normal_cdf, normal_pdf
 
 __all__ = ["AsymmetricDamper", "BumpStop", "CubicSpring", "Equivalent", "NonlinearElement",
            "PiecewiseLinearDamper", "UnilateralTire"]
@@ -336,7 +335,7 @@ class BumpStop(NonlinearElement):
     -----
     With ``u = sign * d`` the travel towards the stop and ``p = max(u - gap, 0)``,
     ``F = sign * k p^e``; ``k_eq = k e E[p^(e-1)]`` and ``E[F]`` are one-dimensional integrals
-    over the Gaussian tail (closed form for ``e = 1``, adaptive quadrature otherwise).
+    over the Gaussian tail, in closed form (:func:`randvib.gaussian.gaussian_positive_moment`).
 
     Examples
     --------
@@ -385,19 +384,13 @@ class BumpStop(NonlinearElement):
             k = self.k * e * p ** (e - 1.0) if p > 0 else 0.0
             return Equivalent(float(k), 0.0, float(self.sign * self.k * p**e))
         a = (self.gap - mu) / std                     # engagement in standard units
-        if e == 1.0:
-            tail = 1.0 - normal_cdf(a)
-            k = self.k * tail
-            mean_p = (mu - self.gap) * tail + std * normal_pdf(a)
-            return Equivalent(float(k), 0.0, float(self.sign * self.k * mean_p))
-
-        def moment(power):
-            val, _ = integrate.quad(lambda z: (std * (z - a)) ** power * normal_pdf(z),
-                                    a, np.inf, epsabs=0.0, epsrel=1e-11, limit=200)
-            return val
-
-        k = self.k * e * moment(e - 1.0)
-        return Equivalent(float(k), 0.0, float(self.sign * self.k * moment(e)))
+        over = mu - self.gap                          # p = max(u - gap, 0), u - gap ~ N(over, s)
+        if e == 1.0:                                  # E[dF/dd] = k P(u > gap)
+            k = self.k * (1.0 - normal_cdf(a))
+        else:
+            k = self.k * e * gaussian_positive_moment(over, std, e - 1.0)
+        mean_p = gaussian_positive_moment(over, std, e)
+        return Equivalent(float(k), 0.0, float(self.sign * self.k * mean_p))
 
 
 class UnilateralTire(NonlinearElement):
