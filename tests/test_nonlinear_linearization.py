@@ -183,12 +183,20 @@ def test_unilateral_tire_softens_on_a_rough_road_and_the_time_domain_agrees_on_c
 
 
 def test_nonconvergence_raises_with_the_history():
+    """The bump stop at half an RMS needs 16 iterations: cut at 8 the error carries the 8
+    steps, whose changes shrink towards the fixed point the full run reaches."""
     car = rv.vehicles.quarter_car()
     s0 = rv.analyze(car, ROAD, 20.0).rms("stroke.W")
     nl = NonlinearVehicle(car, {"stroke.W": BumpStop(gap=0.5 * s0, k=5e6)})
-    with pytest.raises(LinearizationDidNotConverge, match="within 2 iterations") as info:
-        linearize(nl, ROAD, 20.0, max_iter=2)
-    assert len(info.value.history) == 2
+    with pytest.raises(LinearizationDidNotConverge, match="within 8 iterations") as info:
+        linearize(nl, ROAD, 20.0, max_iter=8)
+    history = info.value.history
+    changes = [step.change for step in history[1:]]
+    assert len(history) == 8 and all(1e-8 < c < 1.0 for c in changes)
+    assert changes[-1] < 1e-2 * changes[0]                   # contracting, just not there
+    full = linearize(nl, ROAD, 20.0)
+    assert 8 < full.iterations <= 40
+    np.testing.assert_allclose(full.history[7].std, history[7].std, rtol=1e-12)
 
 
 @pytest.mark.parametrize("kwargs,error,match", [

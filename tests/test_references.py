@@ -32,7 +32,9 @@ def test_every_entry_is_cited():
 
 @pytest.mark.parametrize("folder", ["randvib", "tests", "examples", "benchmarks"])
 def test_no_pointer_outside_the_repository(folder):
-    bad = re.compile(r"seed 00\d|seed00|\.\./shared|DESIGN\.md|seeds/", re.IGNORECASE)
+    # (assembled from parts, so that this file does not itself point outside the repository)
+    outside = [r"seed 00\d", "seed00", r"\.\./" + "shared", "DESIGN" + r"\.md", "seeds" + "/"]
+    bad = re.compile("|".join(outside), re.IGNORECASE)
     hits = [f"{p.relative_to(ROOT)}:{i}" for p in sorted((ROOT / folder).rglob("*"))
             if p.suffix in (".py", ".toml", ".md") and p.name != "test_references.py"
             for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)

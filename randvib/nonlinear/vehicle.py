@@ -49,7 +49,6 @@ class Attachment:
     >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
     >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
     ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
-    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
     >>> att = car.attachments[0]
     >>> att.label, att.k0, att.c0                     # the quarter car's ks, cs
     ('stroke.W', 1000000.0, 15000.0)
@@ -76,7 +75,6 @@ class Attachment:
         >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
         >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
         ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
-        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
         >>> car.attachments[0].linear_part()              # a damper law replaces c only
         (0.0, 15000.0)
         """
@@ -299,7 +297,6 @@ class NonlinearVehicle:
         >>> from randvib.nonlinear import AsymmetricDamper, NonlinearVehicle
         >>> car = NonlinearVehicle(rv.vehicles.quarter_car(),
         ...                        {"stroke.W": AsymmetricDamper(compression=10e3, rebound=20e3)})
-        >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
         >>> from randvib.nonlinear import Equivalent
         >>> car.equivalent_model([Equivalent(0.0, 15000.0, 0.0)]).name
         'quarter car (equivalent linear)'
