@@ -14,8 +14,8 @@ from ..specs import DEFAULT_SPEC, SpecError, load_spec, parse_spec
 from ..vehicle.library import MODELS
 from .errors import raised_in_randvib
 
-__all__ = ["cmd_comfort", "cmd_models", "cmd_report", "cmd_sweep", "progress", "record_of",
-           "report_summary", "spec_of"]
+__all__ = ["cmd_comfort", "cmd_models", "cmd_report", "cmd_sweep", "page_folder", "progress",
+           "record_of", "report_summary", "spec_of"]
 
 
 def spec_of(path):
@@ -89,9 +89,25 @@ def record_of(args):
         raise ValueError(f"FILE: {message}") from None
 
 
+@contextlib.contextmanager
+def page_folder(args, kind: str, files, template_name: str):
+    """The optional ``-o DIR`` of a one-page command (``comfort``, ``profile``): checked and
+    locked before any work (``--template`` loaded, only with ``-o``), yielding
+    ``(folder, template)`` — both None without ``-o``."""
+    from ..report import load_template
+
+    if args.template and args.output is None:
+        raise ValueError("--template: only with -o (the HTML page goes into the folder)")
+    if args.output is None:
+        yield None, None
+        return
+    template = load_template(args.template, default=template_name)
+    with OutputFolder(args.output, kind=kind, force=args.force, expected=files) as folder:
+        yield folder, template
+
+
 def cmd_comfort(args) -> int:
     from ..comfort import evaluate
-    from ..report import load_template
     from ..report.comfort import COMFORT_FILES, write_comfort_files
 
     say = progress(args) or (lambda text: None)
@@ -99,15 +115,7 @@ def cmd_comfort(args) -> int:
         raise ValueError(f"--duration-h: a daily exposure in (0, 24] h, got {args.duration_h}")
     if args.fs is not None and not (np.isfinite(args.fs) and args.fs > 0):
         raise ValueError(f"--fs: must be a finite rate > 0 Hz, got {args.fs}")
-    if args.template and args.output is None:
-        raise ValueError("--template: only with -o (the HTML page goes into the folder)")
-    with contextlib.ExitStack() as stack:
-        folder = template = None
-        if args.output is not None:
-            template = load_template(args.template, default="comfort.html")
-            folder = stack.enter_context(OutputFolder(args.output, kind="comfort",
-                                                      force=args.force,
-                                                      expected=COMFORT_FILES))
+    with page_folder(args, "comfort", COMFORT_FILES, "comfort.html") as (folder, template):
         say(f"reading {args.file}")
         record = record_of(args)
         say(f"weighting {record.a.size} samples ({record.duration_s:.4g} s at "

@@ -3,12 +3,9 @@ MRI/HRI, Ride Number, localized roughness, ISO 8608 class per section) and its p
 
 from __future__ import annotations
 
-import contextlib
-
 import numpy as np
 
-from .._atomic import OutputFolder
-from .commands import progress
+from .commands import page_folder, progress
 from .errors import raised_in_randvib
 
 __all__ = ["cmd_profile", "profile_of", "profile_summary"]
@@ -31,7 +28,6 @@ def profile_of(args):
 
 
 def cmd_profile(args) -> int:
-    from ..report import load_template
     from ..report.profile import PROFILE_FILES, write_profile_files
     from ..road import analyse_profile
 
@@ -41,15 +37,7 @@ def cmd_profile(args) -> int:
         if not (np.isfinite(value) and value > 0):
             raise ValueError(f"--{name.replace('_', '-')}: must be a finite number > 0, "
                              f"got {value}")
-    if args.template and args.output is None:
-        raise ValueError("--template: only with -o (the HTML page goes into the folder)")
-    with contextlib.ExitStack() as stack:
-        folder = template = None
-        if args.output is not None:
-            template = load_template(args.template, default="profile.html")
-            folder = stack.enter_context(OutputFolder(args.output, kind="profile",
-                                                      force=args.force,
-                                                      expected=PROFILE_FILES))
+    with page_folder(args, "profile", PROFILE_FILES, "profile.html") as (folder, template):
         say(f"reading {args.file}")
         profile = profile_of(args)
         say(f"analysing {profile.heights.shape[0]} track(s) of "
