@@ -22,7 +22,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from scipy import signal
 
 from ._validate import check_finite_array, check_positive
 from .spectra import Spectrum
@@ -128,6 +127,8 @@ def _welch_matrix(x: np.ndarray, fs: float, nperseg: int) -> tuple[np.ndarray, n
     """Frequencies and the (nf, p, p) one-sided Welch matrix of the rows of ``x``."""
     hop = nperseg - nperseg // 2
     n_seg = (x.shape[1] - nperseg // 2) // hop               # segments that fit, as scipy
+    from scipy import signal  # deferred: ~0.3 s to import
+
     window = signal.get_window("hann", nperseg)              # periodic Hann (DFT-even)
     segments = np.lib.stride_tricks.sliding_window_view(x, nperseg, axis=1)[:, ::hop][:, :n_seg]
     segments = segments - segments.mean(axis=2, keepdims=True)

@@ -233,3 +233,44 @@ def test_unequal_tracks_are_one_track_for_uncorrelated_roads():
 def test_negative_same_track_is_refused():
     with pytest.raises(ValueError, match="same_track: must be >= 0"):
         Uncorrelated(same_track=-1.0)
+
+
+@pytest.mark.parametrize("level", ["A", "E", "H"])
+def test_isotropic_integral_is_shared_by_roads_of_one_shape(level):
+    """Heath's gamma depends on the PSD's shape, not its level: a class-C band-limited road's
+    integral serves every ISO 8608 class and equals a fresh evaluation (quadrature on the
+    other class's own PSD, cache emptied first) to round-off; a returned array changed by the
+    caller does not change the cache."""
+    from randvib.road.coherence import ISOTROPIC_CACHE
+
+    n = np.geomspace(0.012, 2.5, 300)
+    model = Isotropic()
+    ISOTROPIC_CACHE.clear()
+    fresh = model(n, 1.6, ISO8608(level, n_min=0.011, n_max=2.83))
+    ISOTROPIC_CACHE.clear()
+    first = model(n, 1.6, ISO8608("C", n_min=0.011, n_max=2.83))
+    first[:] = 7.0                                         # the caller's copy only
+    entries = len(ISOTROPIC_CACHE)
+    shared = model(n, 1.6, ISO8608(level, n_min=0.011, n_max=2.83))
+    assert len(ISOTROPIC_CACHE) == entries == 1
+    np.testing.assert_allclose(shared, fresh, rtol=1e-13, atol=1e-15)
+    # a different shape (another band edge, another waviness) is another entry
+    model(n, 1.6, ISO8608("C", n_min=0.011, n_max=2.0))
+    model(n, 1.6, PowerLaw(1e-4, w=2.5, n_min=0.011, n_max=2.83))
+    assert len(ISOTROPIC_CACHE) == 3
+
+
+def test_track_matrix_reuses_mirrored_separations():
+    """Four tracks whose separations repeat with both signs (front and rear track widths
+    1.6 and 1.5 m): the matrix equals the pairwise evaluation, gamma_ab = model(y_a - y_b),
+    for a complex model (Shift: the sign matters) and the isotropic one."""
+    from randvib.road import track_coherence_matrix
+
+    y = [0.8, 0.75, -0.75, -0.8]
+    n = np.geomspace(0.02, 2.0, 50)
+    road = ISO8608("C", n_min=0.011, n_max=2.83)
+    for model in (Shift(lag=0.4, width=1.6), Isotropic()):
+        gam = track_coherence_matrix(n, y, model, road)
+        for a, b in itertools.permutations(range(4), 2):
+            np.testing.assert_allclose(gam[:, a, b], model(n, y[a] - y[b], road),
+                                       rtol=1e-13, atol=1e-15)

@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate, special
+from scipy import special
 
 from .meanstress import MeanStress
 from .sn import SNCurve
@@ -195,6 +195,7 @@ class CycleDistribution:
                                  - special.gammaln(1.0 + k / beta) - u) * du
                 return np.where(np.isfinite(val), val, 0.0)
 
+            from scipy import integrate  # deferred: ~0.15 s to import
             piece, _ = integrate.quad_vec(integrand, 0.0, 1.0, epsrel=1e-10, epsabs=0.0,
                                           norm="max")
             ref = np.exp(k * np.log(lam_safe) - np.log(C) + special.gammaln(1.0 + k / beta))

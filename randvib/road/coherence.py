@@ -28,6 +28,7 @@ import numpy as np
 from scipy import special
 
 from .._budget import check_memory
+from .._memo import ValueCache
 from .._validate import (
     check_finite_array,
     check_nonnegative,
@@ -50,6 +51,20 @@ __all__ = [
 
 _TWO_PI = 2.0 * np.pi
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(8)
+
+#: The isotropic coherence integrals computed last, by the values of (the road's shape,
+#: the separation, the spatial frequencies, the quadrature settings): the coherence of an
+#: isotropic surface depends on the PSD's shape, not its level, so roads that differ only by
+#: a constant factor (ISO 8608 classes A, B, C, ...) share one entry.
+ISOTROPIC_CACHE = ValueCache(max_entries=64, max_bytes=32e6)
+
+
+def _shape_of(model: RoadPSD) -> object:
+    """A value equal for road models that differ only by a constant factor (a power law of
+    any level and reference frequency: ``Gd0 (n/n0)^-w = (Gd0 n0^w) n^-w``), else the model."""
+    if isinstance(model, PowerLaw):
+        return ("power law", float(model.w), model.n_min, model.n_max)
+    return model
 
 
 def _n_array(n) -> np.ndarray:
@@ -184,7 +199,10 @@ class Isotropic(Coherence):
     (``n_max``) is integrated exactly up to its edge ``eta = sqrt(n_max² - n²)``, where the
     integrand jumps to zero (no tail term). For a pure power law with
     ``w = 2`` the closed form is ``gamma = Omega B K1(Omega B)`` (``Omega = 2 pi n``), which is
-    used directly unless ``method="numeric"``.
+    used directly unless ``method="numeric"``. The numerical integrals are kept in
+    :data:`ISOTROPIC_CACHE` by the values of the road's *shape* (gamma does not depend on the
+    PSD's level: ISO 8608 classes A to H share one entry), the separation and ``n``;
+    ``ISOTROPIC_CACHE.clear()`` empties it.
 
     Parameters
     ----------
@@ -232,7 +250,8 @@ class Isotropic(Coherence):
             pos = x > 0
             out[pos] = x[pos] * special.k1(x[pos])
             return out
-        return self._numeric(n, B, model)
+        key = ("isotropic", _shape_of(model), float(B), self.eta_max, n)
+        return np.array(ISOTROPIC_CACHE.get(key, lambda: self._numeric(n, B, model)))
 
     @staticmethod
     def _node_count(n_pos_min: float, B: float, eta_max: float) -> float:

@@ -167,10 +167,17 @@ def track_coherence_matrix(n, track_y, coherence: Coherence, road: RoadPSD) -> n
     n = np.asarray(n, dtype=float)
     T = len(track_y)
     gam = np.zeros((n.size, T, T), dtype=complex)
+    done: dict[float, np.ndarray] = {}        # by separation: gamma(-s) = conj(gamma(s))
     for a in range(T):
         gam[:, a, a] = 1.0
         for b in range(a + 1, T):
-            g = np.asarray(coherence(n, track_y[a] - track_y[b], road), dtype=complex)
+            sep = float(track_y[a] - track_y[b])
+            if -sep in done:
+                g = np.conj(done[-sep])
+            elif sep in done:
+                g = done[sep]
+            else:
+                g = done[sep] = np.asarray(coherence(n, sep, road), dtype=complex)
             gam[:, a, b] = g
             gam[:, b, a] = np.conj(g)
     return gam

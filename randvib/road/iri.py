@@ -36,7 +36,6 @@ from __future__ import annotations
 from typing import Any, cast
 
 import numpy as np
-from scipy import signal
 
 from .._validate import check_finite_array, check_positive
 from .reference_car import (
@@ -167,6 +166,7 @@ class GoldenCarRun:
         zf = np.empty(4, complex)
         for j in range(4):                   # four first-order modal recursions (lfilter)
             a, b, w0 = self._a[j], self._b[j], cast(np.ndarray, self._zi)[j]
+            from scipy import signal  # deferred: ~0.3 s to import
             wj, z = signal.lfilter([b], [1.0, -a], slope, zi=np.array([a * w0]))
             out += (self._car.c[j] * wj).real
             zf[j] = z[0] / a

@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal, stats
 
 from .._validate import check_finite_array, check_positive, check_speed
 from ..warnings import VarianceTruncationWarning, warn
@@ -73,6 +72,7 @@ def welch_dof(nx: int, nperseg: int, noverlap: int | None = None) -> float:
     if N < 2 or S < 1 or K < 1:
         raise ValueError(f"nperseg: need 2 <= nperseg <= nx={nx} and a positive step, got "
                          f"nperseg={nperseg}, noverlap={noverlap}")
+    from scipy import signal  # deferred: ~0.3 s to import
     w = signal.get_window("hann", N)
     m = np.arange(1, K)
     m = m[m * S < N]
@@ -203,6 +203,7 @@ def section_psd(heights, dx: float, section_length: float | None = None, *,
 
 
 def _one_section(y, dx, nperseg, conf, start) -> SectionPSD:
+    from scipy import signal, stats  # deferred: ~0.3 s to import
     n, g = signal.welch(y, fs=1.0 / dx, window="hann", nperseg=nperseg)
     nu = welch_dof(y.size, nperseg)
     a = 1.0 - conf

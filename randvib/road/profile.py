@@ -40,7 +40,6 @@ from dataclasses import dataclass, field
 from typing import cast
 
 import numpy as np
-from scipy import signal
 
 from .._budget import check_memory
 from .._validate import check_finite_array, check_positive
@@ -361,6 +360,8 @@ def _filtered_white_noise(road, nx, dx, T, coherence, rng):
     eps = rng.normal(size=(ntr, nx))
     drive = sigma * np.sqrt(1.0 - rho ** 2) * eps
     drive[:, 0] = sigma * eps[:, 0]          # start in the stationary distribution
+    from scipy import signal  # deferred: scipy.signal costs ~0.3 s to import
+
     out = signal.lfilter([1.0], [1.0, -rho], drive, axis=1)
     return np.repeat(out, T, axis=0) if ntr == 1 else out
 
