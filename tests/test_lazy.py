@@ -52,3 +52,14 @@ def test_functions_named_like_modules_stay_functions():
 def test_unknown_name_is_an_attribute_error():
     with pytest.raises(AttributeError, match="no_such_name"):
         _ = rv.no_such_name
+
+
+def test_the_report_command_loads_no_signal_statistics_or_quadrature(tmp_path):
+    """``randvib report`` on the default spec needs none of scipy.signal, scipy.stats,
+    scipy.integrate (~0.5 s of imports together), python-control or the time domain."""
+    mods = _modules_after(f"from randvib.cli import main\nmain(['report', '-o', "
+                          f"{str(tmp_path / 'out')!r}])")
+    assert "randvib.report" in mods
+    for heavy in ("scipy.signal", "scipy.stats", "scipy.integrate", "control",
+                  "randvib.timedomain"):
+        assert heavy not in mods
