@@ -39,8 +39,19 @@ def run(nf: int, repeat: int) -> dict:
         "control": lambda: frf.control_mimo(sys, f, common.road_factor(car, f)),
     }
     agreement = {k: common.check_close(k, ref, fn()) for k, fn in contenders.items()}
-    t = best_interleaved({"randvib": ours, "randvib_with_checks": lambda: ours(True),
-                          **contenders}, repeat)
+    # each ratio from its own round-robin pair (randvib and one baseline in turn): in one
+    # round of all, a heavy contender (python-control allocates ~50 MB a call and leaves
+    # the heap trimmed) slows whichever runs after it, measured at +1.3 ms on randvib's 3
+    t = {}
+    pairs = {}
+    for name, fn in contenders.items():
+        pair = best_interleaved({"randvib": ours, name: fn}, repeat)
+        pairs[name] = pair["randvib"]
+        t[name] = pair[name]
+    t["randvib"] = pairs["numpy_modal"]
+    t["randvib_with_checks"] = best_interleaved({"randvib": ours,
+                                                 "checks": lambda: ours(True)},
+                                                max(repeat // 2, 1))["checks"]
     # the floor: the two GEMMs at this CPU's GEMM rate, plus evaluating the coherence
     # function on the grid (the one special-function evaluation the road needs)
     L = common.road_factor(car, f)
@@ -52,7 +63,8 @@ def run(nf: int, repeat: int) -> dict:
     return {"nf": nf, "seconds": t, "agreement_rtol": agreement,
             "gemm_rate_gflops": rate / 1e9, "floor_mflop": flops / 1e6,
             "floor_coherence_s": t_coh, "floor_s": floor,
-            "frf_vs_numpy_modal": t["numpy_modal"] / t["randvib"],
-            "frf_vs_batched_solve": t["batched_solve"] / t["randvib"],
-            "frf_vs_control": t["control"] / t["randvib"],
+            "randvib_in_pair": pairs,
+            "frf_vs_numpy_modal": t["numpy_modal"] / pairs["numpy_modal"],
+            "frf_vs_batched_solve": t["batched_solve"] / pairs["batched_solve"],
+            "frf_vs_control": t["control"] / pairs["control"],
             "frf_floor_ratio": t["randvib"] / floor}

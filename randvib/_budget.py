@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import re
+import time
 
 __all__ = ["WorkTooLargeError", "check_memory", "memory_limit", "set_memory_limit"]
 
@@ -26,9 +27,24 @@ class WorkTooLargeError(MemoryError):
     """A request whose estimated memory exceeds randvib's limit (the message says which)."""
 
 
+_FRESH_S = 0.25          # a reading of the available memory is reused this long [s]
+_last: tuple[float, float] = (-1e9, 0.0)
+
+
 def _available() -> float:
     """Bytes of memory available to a new allocation: ``MemAvailable``, but at least a
-    quarter of ``MemTotal``."""
+    quarter of ``MemTotal`` (read at most every :data:`_FRESH_S` seconds: a loop of small
+    analyses would otherwise spend a tenth of its time reading ``/proc/meminfo``)."""
+    global _last
+    now = time.monotonic()
+    if now - _last[0] < _FRESH_S:
+        return _last[1]
+    value = _read_available()
+    _last = (now, value)
+    return value
+
+
+def _read_available() -> float:
     try:
         with open("/proc/meminfo", encoding="ascii") as fh:
             info = {line.split(":")[0]: float(line.split()[1]) * 1024.0 for line in fh

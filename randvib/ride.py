@@ -335,14 +335,14 @@ class RideIndices:
         (0.288, '1.344e-03')
         """
         stats = index_stats(res, lines, check=check, fatigue=fatigue)
-        labels = res.spectrum.labels
+        available, _ = _index_plan(tuple(res.spectrum.labels), stats.wheels, tuple(REGISTRY))
         values: dict[str, Any] = {}
         for name, entry in REGISTRY.items():
             if entry.per == "output":
                 v = entry.formula(stats) if fatigue is not None else {}
                 values[name] = {k: float(x[0]) for k, x in v.items()}
                 continue
-            if name == "speed" or not entry.available(labels, stats.wheels) or \
+            if name == "speed" or name not in available or \
                     (name == "static_sag" and stats.static is None):
                 values[name] = {} if entry.per else None
                 continue
@@ -393,10 +393,7 @@ def index_stats(res: Analysis, lines=None, *, check: bool = True,
     sp = res.spectrum
     labels = sp.labels
     wheels = tuple(w for w in res.vehicle.wheel_names if f"tire.{w}.force" in sp)
-    wanted = needed_outputs([name if entry.per is None else f"max.{name}"
-                             for name, entry in REGISTRY.items()
-                             if name != "speed" and entry.available(labels, wheels)],
-                            labels, wheels)
+    wanted = list(_index_plan(tuple(labels), wheels, tuple(REGISTRY))[1])
     if fatigue is not None:
         wanted = [s for s in labels if s in wanted or s in fatigue.outputs]
     variances = sp.variances(wanted, warn=check)       # one pass over the factored spectrum
@@ -421,6 +418,20 @@ def index_stats(res: Analysis, lines=None, *, check: bool = True,
                       np.array([weighted]), np.array([[P0[w] for w in wheels]]), wheels,
                       res.speed, static, frequency, moments, fatigue,
                       covariance=covariance)
+
+
+@functools.lru_cache(maxsize=64)
+def _index_plan(labels: tuple[str, ...], wheels: tuple[str, ...],
+                names: tuple[str, ...]) -> tuple[frozenset[str], tuple[str, ...]]:
+    """The registry indices a model with these outputs and wheels has, and the outputs they
+    need (model order): a function of the names alone, so kept for the next design (a loop
+    of analyses would otherwise spend a tenth of its time here). ``names`` (the registry's)
+    is part of the key."""
+    available = frozenset(name for name in names if REGISTRY[name].available(labels, wheels))
+    wanted = needed_outputs([name if REGISTRY[name].per is None else f"max.{name}"
+                             for name in names if name != "speed" and name in available],
+                            labels, wheels)
+    return available, tuple(wanted)
 
 
 def _output_moments(res: Analysis, labels, outputs) -> np.ndarray:

@@ -27,7 +27,8 @@ def one_gb(monkeypatch):
 def test_analysis_estimate_bounds_the_traced_peak(name, coherence):
     car = rv.vehicles.MODELS[name]()
     f = np.geomspace(0.05, 80.0, 20000)
-    rv.analyze(car, ROAD, 20.0, f, coherence=coherence, check_grid=False)   # caches warm
+    # caches warm, and every module the indices import loaded (imports are not the arrays)
+    rv.ride_indices(rv.analyze(car, ROAD, 20.0, f, coherence=coherence, check_grid=False))
     tracemalloc.start()
     rv.ride_indices(rv.analyze(car, ROAD, 20.0, f, coherence=coherence, check_grid=False))
     peak = tracemalloc.get_traced_memory()[1]
