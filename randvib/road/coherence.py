@@ -39,6 +39,7 @@ from .._validate import (
 from .psd import PowerLaw, RoadPSD
 
 __all__ = [
+    "ISOTROPIC_CACHE",
     "Coherence",
     "Empirical",
     "FullyCorrelated",
