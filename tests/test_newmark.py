@@ -83,6 +83,7 @@ def test_fast_path_equals_reference_loop(block, monkeypatch):
     orig = nm_mod.block_plan
     monkeypatch.setattr(nm_mod, "block_plan",
                         lambda A, B1, B0: orig(A, B1, B0, block=block))
+    monkeypatch.setattr(nm_mod, "scan_plan", lambda *args: None)   # the blocked fallback
     fast = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="filter")
     ref = newmark(car.M, car.C, car.K, p, 2e-3, u0=u0, v0=v0, method="reference")
     for name in ("u", "v", "a"):

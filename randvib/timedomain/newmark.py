@@ -18,12 +18,20 @@ Constant matrices (:func:`newmark`): because equilibrium holds at every step
 (``M a_i = p_i - C v_i - K u_i``), the scheme is a linear recurrence
 ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i`` in ``x = [u, v]`` (:func:`newmark_recurrence`).
 Two implementations are kept: a plain allocation-free loop (the reference) and a fast path
-that runs the recurrence by blocks of steps (:mod:`randvib.timedomain.blocked`, small
-models): within a block the states are exact superpositions of the block's loads and its
-starting state, so all blocks at once are three real GEMMs, and the starting states follow
-a recurrence over blocks run the same way; larger models run as real modal second-order
-sections (:mod:`randvib.timedomain.sections`), the loop if those are ill-conditioned. They
-agree to round-off.
+that takes the first of these whose precision holds for the matrices:
+
+1. the modal blocked scan (:mod:`randvib.timedomain.scan`, any size): in modal coordinates
+   ``A = V diag(lam) V^-1``, blocks of steps as scaled cumulative sums, the loads in and
+   ``[u, v, a]`` out as one real GEMM each; taken when the eigenvalues decay slowly enough
+   over a block, ``|lam| <= 1`` and ``V`` is well conditioned (not for defective modes);
+2. blocks of steps (:mod:`randvib.timedomain.blocked`, up to :data:`MAX_DOF` DOFs): within a
+   block the states are exact superpositions of the block's loads and its starting state,
+   so all blocks at once are three real GEMMs, and the starting states follow a recurrence
+   over blocks run the same way (no eigen-decomposition: defective modes are exact);
+3. real modal second-order sections (:mod:`randvib.timedomain.sections`, larger models);
+4. the loop, if those are ill-conditioned.
+
+They agree to round-off.
 
 Time-varying matrices (:func:`newmark_varying`, a vehicle coupled to a structure through
 moving contact points): the step itself (:func:`newmark_step`), ``K_hat`` factorised afresh
@@ -49,6 +57,7 @@ from .._threads import hot_path
 from .._validate import check_finite_array, check_positive, check_square_symmetric, choice
 from ..warnings import NumericalStabilityWarning, warn
 from .blocked import MAX_DOF, block_plan, run_blocked
+from .scan import run_scan, scan_plan
 from .sections import modal_sections, run_sections
 
 __all__ = ["NewmarkConstants", "NewmarkResult", "equilibrium_acceleration", "newmark",
@@ -463,6 +472,25 @@ def _loop(rec: Recurrence, p: np.ndarray, x0: np.ndarray) -> np.ndarray:
     return x
 
 
+def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
+    """The states ``[u, v]`` (nt, 2n) and the accelerations (or None) by the first exact
+    fast path: the modal scan, blocks of steps (small models), modal sections, the loop."""
+    n = K.shape[0]
+    # a = Minv (p - K u - C v): rows of the same products when asked
+    extra = (-rec.Minv @ np.hstack([K, C]), rec.Minv) if accelerations else None
+    plan = scan_plan(rec.A, rec.B1, rec.B0, extra)
+    if plan is not None:                          # [u, v, a]: column views of one array
+        states = run_scan(plan, p, x0)
+        return states[:, :2 * n], (states[:, 2 * n:] if accelerations else None)
+    if n <= MAX_DOF:
+        if extra is None:
+            return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None
+        return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
+    sec = modal_sections(rec.A, rec.B1, rec.B0)
+    x = run_sections(sec, p, x0).T if sec is not None else _loop(rec, p, x0)
+    return x, (x @ extra[0].T + p @ extra[1].T if extra is not None else None)
+
+
 def _check_stability(M, K, constants: NewmarkConstants) -> None:
     """Warn when a conditionally stable scheme (2 beta < gamma) exceeds its undamped limit
     ``w dt <= 1 / sqrt(gamma/2 - beta)`` for the highest natural frequency."""
@@ -505,8 +533,10 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         Initial displacement and velocity (default zero); the initial acceleration follows
         from equilibrium.
     method : {"auto", "filter", "reference"}
-        ``"filter"``: blocks of steps as GEMMs (up to 24 DOFs), else real modal sections
-        through ``scipy.signal.lfilter`` (fast, default via ``"auto"``); ``"reference"``:
+        ``"filter"`` (also the default ``"auto"``): the fastest exact path whose precision
+        holds for these matrices — the modal blocked scan (:mod:`.scan`) when the
+        eigenvalues allow it, else blocks of steps as GEMMs (up to 24 DOFs), else real
+        modal sections through ``scipy.signal.lfilter``, else the loop; ``"reference"``:
         the plain step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
@@ -550,15 +580,7 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     x0 = np.concatenate([u0, v0])
     with hot_path():
         if method in ("auto", "filter"):
-            # a = Minv (p - K u - C v): rows of the same products when asked
-            extra = (-rec.Minv @ np.hstack([Km, Cm]), rec.Minv) if accelerations else None
-            if n <= MAX_DOF:
-                out = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
-                x, a = out if accelerations else (out, None)
-            else:
-                sec = modal_sections(rec.A, rec.B1, rec.B0)
-                x = run_sections(sec, p, x0).T if sec is not None else _loop(rec, p, x0)
-                a = x @ extra[0].T + p @ extra[1].T if extra is not None else None
+            x, a = _fast_path(rec, Km, Cm, p, x0, accelerations)
             u, v = x[:, :n], x[:, n:]
         else:
             x = _loop(rec, p, x0)

@@ -1,0 +1,296 @@
+"""A linear recurrence ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i`` as a modal blocked scan.
+
+The default fast path of :func:`randvib.timedomain.newmark`. With ``A = V diag(lam) V^-1``
+the modal coordinates ``w = V^-1 x`` obey ``w_{i+1} = lam w_i + r_{i+1}`` with the modal
+input ``r_{i+1} = G1 p_{i+1} + G0 p_i`` (``G1 = V^-1 B1``, ``G0 = V^-1 B0``). ``A`` is real:
+of each complex-conjugate pair only ``lam`` is kept (weight 2, ``x = 2 Re(V w)`` for the
+pair), real eigenvalues with weight 1. Within a block of ``L`` steps that starts after the
+state ``c_b``,
+
+    w_{bL+j} = lam^(j+1) (c_b + sum_{l<=j} lam^-(l+1) r_{bL+l}),      j = 0 .. L-1,
+
+one scaled cumulative sum per block, and the block starts follow
+``c_{b+1} = lam^L (c_b + e_b)`` (``e_b`` the block's whole sum), which for a chunk of
+``nblk`` blocks is a small lower-triangular Toeplitz product with entries ``lam^(L(b-b'))``
+(all ``<= 1`` in modulus). The modal inputs are ONE real GEMM of the loads (the complex
+coordinates interleaved as re/im floats; with ``B1 == B0``, as for average acceleration, of
+``p_{i+1} + p_i``) and the outputs ``[x, E x + F p]`` ONE real GEMM of ``[w | p]`` that
+folds ``2 Re(V w)``. Time runs in cache-sized chunks: no series-long temporaries.
+
+Precision is decided up front from the eigenvalues: the growth ``|lam|^-L`` inside a block
+stays below :data:`GROWTH_MAX` (``L`` a power of two from the smallest ``|lam|``), and
+:func:`scan_plan` returns None (the caller falls back to another path) when that forces
+``L < 16``, when ``|lam| > 1`` (a growing recurrence), when the eigenvectors are
+ill-conditioned (defective or nearly defective ``A``, e.g. an undamped rigid-body mode) or
+the eigenvalues are not finite or do not come in conjugate pairs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["COND_MAX", "GROWTH_MAX", "ScanPlan", "run_scan", "scan_plan"]
+
+#: Largest growth ``|lam|^-L`` of the scaled inputs inside a block.
+GROWTH_MAX = 1e4
+#: Largest condition number of the eigenvector matrix ``V``.
+COND_MAX = 1e6
+_BLOCK_MIN, _BLOCK_MAX = 16, 256
+_CHUNK = 4096          # steps per chunk (L * nblk): the chunk's buffers stay in cache
+
+
+@dataclass(frozen=True)
+class ScanPlan:
+    """The modal blocked scan of a recurrence (see the module docstring).
+
+    Attributes
+    ----------
+    block : int
+        Steps per block ``L``.
+    nblk : int
+        Blocks per chunk.
+    modal : numpy.ndarray (k, m), complex
+        Rows of ``V^-1`` of the kept eigenvalues: ``w = modal @ x``.
+    load_map : numpy.ndarray (n_in or 2 n_in, 2 k)
+        Real map of ``p_{i+1} + p_i`` (when ``B1 == B0``) or of ``[p_{i+1}, p_i]`` to the
+        interleaved real and imaginary parts of the modal input.
+    same : bool
+        ``B1 == B0``.
+    output_map : numpy.ndarray (2 k [+ n_in], m [+ e])
+        Real map of ``[w interleaved | p]`` to the outputs ``[x | E x + F p]``.
+    down, up : numpy.ndarray (L, k), complex
+        ``lam^-(j+1)`` and ``lam^(j+1)``, ``j = 0 .. L-1``.
+    carry : numpy.ndarray (k, nblk + 1, nblk + 1), complex
+        Block starts ``c_b`` (rows ``b = 0 .. nblk``) from ``[c_0, e_0 .. e_(nblk-1)]``:
+        ``lam^(L b)`` in column 0, ``lam^(L (b - b'))`` in column ``b' + 1`` for ``b' < b``
+        (lower triangular Toeplitz, entries ``<= 1`` in modulus).
+    extra : tuple of numpy.ndarray or None
+        ``(E, F)`` of the extra outputs.
+
+    Examples
+    --------
+    An undamped oscillator (``omega dt`` = 0.1, average acceleration: ``|lam| = 1``) keeps
+    one eigenvalue of its pair and the longest block:
+
+    >>> import numpy as np
+    >>> from randvib.timedomain.newmark import newmark_recurrence
+    >>> rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.array([[1.0]]), 0.1)
+    >>> plan = scan_plan(rec.A, rec.B1, rec.B0)
+    >>> plan.block, plan.modal.shape, plan.same
+    (256, (1, 2), True)
+    """
+
+    block: int
+    nblk: int
+    modal: np.ndarray
+    load_map: np.ndarray
+    same: bool
+    output_map: np.ndarray
+    down: np.ndarray
+    up: np.ndarray
+    carry: np.ndarray
+    extra: tuple[np.ndarray, np.ndarray] | None
+
+
+def _kept_modes(A):
+    """Eigenvalues, eigenvectors and ``V^-1`` rows kept (one of each pair) and their
+    weights, or None when ``A`` fails the precision guard."""
+    lam, V = np.linalg.eig(A)
+    if not np.isfinite(lam).all() or not np.isfinite(V).all():
+        return None
+    if np.abs(lam).max() > 1.0 + 1e-12 or np.linalg.cond(V) > COND_MAX:
+        return None
+    tol = 1e-12 * max(1.0, float(np.abs(lam).max()))
+    up, down = lam[lam.imag > tol], lam[lam.imag < -tol]
+    if up.size != down.size or not np.allclose(np.sort_complex(up),
+                                               np.sort_complex(down.conj()),
+                                               rtol=0, atol=1e-12):
+        return None                              # the pairs do not close up
+    real = np.abs(lam.imag) <= tol
+    keep = real | (lam.imag > tol)
+    weight = np.where(real, 1.0, 2.0)[keep]
+    return lam[keep], V[:, keep], np.linalg.inv(V)[keep], weight
+
+
+def _block_length(lam) -> int | None:
+    """The longest power-of-two block (<= 256) whose growth ``|lam|^-L`` stays below
+    :data:`GROWTH_MAX`; None below 16."""
+    smallest = float(np.abs(lam).min())
+    if smallest >= 1.0:
+        return _BLOCK_MAX
+    if smallest <= GROWTH_MAX ** (-1.0 / _BLOCK_MIN):
+        return None
+    longest = np.log(GROWTH_MAX) / -np.log(smallest)
+    return int(min(_BLOCK_MAX, 2 ** int(np.floor(np.log2(longest)))))
+
+
+def _interleaved(G) -> np.ndarray:
+    """Real (n_in, 2 k) map to ``[Re, Im]`` interleaved of the complex (k, n_in) map ``G``."""
+    R = np.empty((G.shape[1], 2 * G.shape[0]))
+    R[:, 0::2] = G.T.real
+    R[:, 1::2] = G.T.imag
+    return R
+
+
+def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
+    """The :class:`ScanPlan` of ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i``, or None when the
+    scan would lose precision (see the module docstring: use another path then).
+
+    Parameters
+    ----------
+    A : numpy.ndarray (m, m)
+        State transition [dimensionless; units of ``x`` over units of ``x``].
+    B1, B0 : numpy.ndarray (m, n_in)
+        Load maps of ``p_{i+1}`` and ``p_i`` [units of ``x`` per unit of ``p``].
+    extra : tuple (E, F), optional
+        Extra outputs ``E x + F p`` (e.g. Newmark accelerations [m/s²] with
+        ``E = -M^-1 [K, C]``, ``F = M^-1``).
+    chunk : int, default 4096
+        Steps per chunk (rounded to whole blocks).
+
+    Returns
+    -------
+    ScanPlan or None
+
+    Examples
+    --------
+    Heavy damping makes ``|lam|`` small, the growth inside a 16-step block too large: None.
+
+    >>> import numpy as np
+    >>> from randvib.timedomain.newmark import newmark_recurrence
+    >>> rec = newmark_recurrence(np.eye(1), np.array([[1e4]]), np.array([[1e6]]), 0.01)
+    >>> scan_plan(rec.A, rec.B1, rec.B0) is None
+    True
+    """
+    modes = _kept_modes(np.asarray(A, dtype=float))
+    if modes is None:
+        return None
+    lam, Vk, Gk, weight = modes
+    L = _block_length(lam)
+    if L is None:
+        return None
+    nblk = max(1, int(chunk) // L)
+    same = bool(np.array_equal(B1, B0))
+    load_map = _interleaved(Gk @ B1) if same else np.vstack([_interleaved(Gk @ B1),
+                                                             _interleaved(Gk @ B0)])
+    Vt = weight[:, None] * Vk.T                                   # (k, m)
+    n_extra = 0
+    if extra is not None:
+        E, F = (np.asarray(a, dtype=float) for a in extra)
+        Vt = np.hstack([Vt, Vt @ E.T])
+        n_extra = F.shape[1]
+    output_map = np.zeros((2 * lam.size + n_extra, Vt.shape[1]))
+    output_map[0:2 * lam.size:2] = Vt.real                         # x = Re(sum weight V w)
+    output_map[1:2 * lam.size:2] = -Vt.imag
+    if extra is not None:
+        output_map[2 * lam.size:, A.shape[0]:] = F.T
+    j = np.arange(1, L + 1)[:, None]
+    return ScanPlan(L, nblk, Gk, load_map, same, output_map, lam[None, :] ** -j,
+                    lam[None, :] ** j, _carry_matrix(lam ** L, nblk),
+                    None if extra is None else (E, F))
+
+
+def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
+    """(k, nblk+1, nblk+1): ``c_b = lam_L^b c_0 + sum_{b'<b} lam_L^(b-b') e_b'`` as rows
+    ``b = 0 .. nblk`` applied to ``[c_0, e_0 .. e_(nblk-1)]``."""
+    b = np.arange(nblk + 1)
+    lag = b[:, None] - b[None, :] + 1                 # column c >= 1 holds e_(c-1)
+    lag[:, 0] = b
+    powers = np.where(lag >= 0, lag, 0)
+    mat = lam_block[:, None, None] ** powers[None]
+    mat[:, (lag < 0) | ((lag == 0) & (b[None, :] > 0))] = 0.0
+    return mat
+
+
+def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
+    """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
+    (nt, n_in) from ``x0`` (m,).
+
+    Parameters
+    ----------
+    plan : ScanPlan
+        From :func:`scan_plan`.
+    p : numpy.ndarray (nt, n_in)
+        Loads [units of ``p``], ``p_i`` at step ``i``.
+    x0 : numpy.ndarray (m,)
+        State at step 0 [units of ``x``].
+
+    Returns
+    -------
+    numpy.ndarray (nt, m [+ e])
+        The states, then the extra outputs (row 0 from ``x0`` and ``p_0``).
+
+    Examples
+    --------
+    Free vibration of an undamped oscillator (``k = m = 1``) from ``u0 = 1`` keeps
+    ``|u|`` max = 1 and its energy ``(u² + v²) / 2``:
+
+    >>> import numpy as np
+    >>> from randvib.timedomain.newmark import newmark_recurrence
+    >>> rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
+    >>> x = run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((5000, 1)), [1.0, 0.0])
+    >>> round(float(np.abs(x[:, 0]).max()), 9), bool(np.allclose((x ** 2).sum(1), 1.0))
+    (1.0, True)
+    """
+    p = np.ascontiguousarray(p, dtype=float)
+    x0 = np.asarray(x0, dtype=float)
+    m = plan.modal.shape[1]
+    n_in = plan.load_map.shape[0] // (1 if plan.same else 2)
+    if p.ndim != 2 or p.shape[1] != n_in:
+        raise ValueError(f"p: expected shape (nt, {n_in}), got {p.shape}")
+    if x0.shape != (m,):
+        raise ValueError(f"x0: expected shape ({m},), got {x0.shape}")
+    nt = p.shape[0]
+    out = np.empty((nt, plan.output_map.shape[1]))
+    out[0, :m] = x0
+    if plan.extra is not None:
+        E, F = plan.extra
+        out[0, m:] = E @ x0 + F @ p[0]
+    if nt > 1:
+        _scan_chunks(plan, p, plan.modal @ x0, out)
+    return out
+
+
+def _scan_chunks(plan: ScanPlan, p, c0, out) -> None:
+    """Rows 1 .. nt-1 of ``out``, chunk by chunk, from the modal state ``c0`` at step 0."""
+    L, k2 = plan.block, plan.load_map.shape[1]
+    nt, n_in = p.shape
+    nblk = min(plan.nblk, -(-(nt - 1) // L))
+    steps = L * nblk
+    modal = np.zeros((steps, k2))                       # w interleaved, contiguous
+    flat = modal.reshape(nblk, L, k2)
+    w = modal.view(complex).reshape(nblk, L, k2 // 2)
+    # the output GEMM's input [w | p]: w itself without extra outputs, else a copy beside p
+    gemm_in = modal if plan.extra is None else np.zeros((steps, plan.output_map.shape[0]))
+    loads = np.zeros((steps, plan.load_map.shape[0]))
+    drive = np.zeros((k2 // 2, nblk + 1, 1), complex)  # per mode [c_0, e_0 .. e_nb-1]
+    drive[:, 0, 0] = c0
+    ones = np.ones((1, L))
+    for s in range(1, nt, steps):
+        e = min(s + steps, nt)
+        k = e - s
+        nb = -(-k // L)
+        rows = nb * L
+        if plan.same:
+            np.add(p[s:e], p[s - 1:e - 1], out=loads[:k])
+        else:
+            loads[:k, :n_in] = p[s:e]
+            loads[:k, n_in:] = p[s - 1:e - 1]
+        if k < rows:
+            loads[k:rows] = 0.0
+        np.matmul(loads[:rows], plan.load_map, out=modal[:rows])
+        wb = w[:nb]
+        wb *= plan.down
+        # the blocks' scaled sums e_b (a GEMV each), then the block starts c_0 .. c_nb
+        drive[:, 1:nb + 1, 0] = np.matmul(ones, flat[:nb])[:, 0].view(complex).T
+        starts = np.matmul(plan.carry[:, :nb + 1, :nb + 1], drive[:, :nb + 1])[:, :, 0]
+        wb[:, 0] += starts[:, :nb].T                     # the start enters the running sum
+        drive[:, 0, 0] = starts[:, nb]
+        np.cumsum(wb, axis=1, out=wb)
+        wb *= plan.up
+        if plan.extra is not None:
+            gemm_in[:k, :k2] = modal[:k]
+            gemm_in[:k, k2:] = p[s:e]
+        np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
