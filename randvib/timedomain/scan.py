@@ -38,7 +38,7 @@ GROWTH_MAX = 1e4
 #: Largest condition number of the eigenvector matrix ``V``.
 COND_MAX = 1e6
 _BLOCK_MIN, _BLOCK_MAX = 16, 256
-_CHUNK = 4096          # steps per chunk (L * nblk): the chunk's buffers stay in cache
+_CHUNK = 2048          # steps per chunk (L * nblk): the chunk's buffers stay in cache
 
 
 @dataclass(frozen=True)
@@ -97,6 +97,8 @@ class ScanPlan:
 def _kept_modes(A):
     """Eigenvalues, eigenvectors and ``V^-1`` rows kept (one of each pair) and their
     weights, or None when ``A`` fails the precision guard."""
+    if not np.isfinite(A).all():
+        return None
     lam, V = np.linalg.eig(A)
     if not np.isfinite(lam).all() or not np.isfinite(V).all():
         return None
@@ -147,7 +149,7 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     extra : tuple (E, F), optional
         Extra outputs ``E x + F p`` (e.g. Newmark accelerations [m/s²] with
         ``E = -M^-1 [K, C]``, ``F = M^-1``).
-    chunk : int, default 4096
+    chunk : int, default 2048
         Steps per chunk (rounded to whole blocks).
 
     Returns
@@ -172,7 +174,9 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     if L is None:
         return None
     nblk = max(1, int(chunk) // L)
-    same = bool(np.array_equal(B1, B0))
+    B1, B0 = np.asarray(B1, dtype=float), np.asarray(B0, dtype=float)
+    scale = np.abs(B1).max(axis=1, keepdims=True)           # per row: u and v differ
+    same = bool((np.abs(B1 - B0) <= 1e-13 * scale).all())   # B1 == B0 to round-off
     load_map = _interleaved(Gk @ B1) if same else np.vstack([_interleaved(Gk @ B1),
                                                              _interleaved(Gk @ B0)])
     Vt = weight[:, None] * Vk.T                                   # (k, m)

@@ -1,0 +1,201 @@
+"""Modal blocked scan (randvib.timedomain.scan) against the step-by-step Newmark recurrence.
+
+The reference is ``newmark(..., method="reference")`` (the recurrence stepped in Python) or
+the recurrence stepped here; the scan must agree to rtol 1e-9 relative to the largest value
+for vehicle models, both Newmark schemes, non-zero initial states and every series length
+around a block and a chunk (tail handling), and must decline (return None, so newmark falls
+back) where its precision would not hold. The closed form of the average-acceleration scheme
+for undamped free vibration (Chopra, Dynamics of Structures, §5.5: no amplitude decay, phase
+``2 arctan(omega dt / 2)`` per step) is the check against something we did not write.
+"""
+
+import numpy as np
+import pytest
+
+import randvib as rv
+from randvib.timedomain import newmark
+from randvib.timedomain.newmark import newmark_recurrence
+from randvib.timedomain.scan import GROWTH_MAX, run_scan, scan_plan
+
+RTOL = 1e-9
+DT = 1e-3
+
+
+def _stepped(A, B1, B0, p, x0):
+    x = np.empty((p.shape[0], A.shape[0]))
+    x[0] = x0
+    for i in range(p.shape[0] - 1):
+        x[i + 1] = A @ x[i] + B1 @ p[i + 1] + B0 @ p[i]
+    return x
+
+
+def _road_load(vehicle, steps):
+    """Generalised forces [N] of a rough road under the wheels (a random walk), as in the
+    Newmark benchmark."""
+    rng = np.random.default_rng(0)
+    xi = np.cumsum(rng.normal(size=(steps, vehicle.Kf.shape[1])), axis=0) * 1e-5
+    xid = np.gradient(xi, DT, axis=0)
+    return xi @ vehicle.Kf.T + xid @ vehicle.Cf.T
+
+
+def _case(name):
+    """(M, C, K, scheme, u0, v0) of a named test case."""
+    car = rv.vehicles.quarter_car() if name == "quarter_car" else rv.vehicles.full_car()
+    n = car.n_dof
+    rng = np.random.default_rng(7)
+    u0 = rng.normal(size=n) * 1e-2 if name == "initial_state" else None
+    v0 = rng.normal(size=n) * 1e-1 if name == "initial_state" else None
+    scheme = "linear" if name == "linear_acceleration" else "average"
+    return car, scheme, u0, v0
+
+
+def _agree(got, want, rtol=RTOL):
+    np.testing.assert_allclose(got, want, rtol=rtol, atol=rtol * np.abs(want).max())
+
+
+@pytest.mark.parametrize("case", ["full_car", "quarter_car", "linear_acceleration",
+                                  "initial_state"])
+@pytest.mark.parametrize("length", ["1", "2", "L-1", "L", "L+1", "chunk-1", "chunk",
+                                    "chunk+1", "3 chunks+7"])
+def test_scan_equals_the_reference_loop(case, length):
+    car, scheme, u0, v0 = _case(case)
+    beta, gamma = {"average": (0.25, 0.5), "linear": (1 / 6, 0.5)}[scheme]
+    rec = newmark_recurrence(car.M, car.C, car.K, DT, beta, gamma)
+    plan = scan_plan(rec.A, rec.B1, rec.B0)
+    assert plan is not None                                      # the scan path is taken
+    assert plan.same == (scheme == "average")                    # one load GEMM or two
+    L, chunk = plan.block, plan.block * plan.nblk
+    steps = {"1": 0, "2": 1, "L-1": L - 1, "L": L, "L+1": L + 1, "chunk-1": chunk - 1,
+             "chunk": chunk, "chunk+1": chunk + 1, "3 chunks+7": 3 * chunk + 7}[length]
+    p = _road_load(car, steps + 8)[:steps + 1]
+    fast = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0, method="filter")
+    ref = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
+                  method="reference")
+    for name in ("u", "v", "a"):
+        _agree(getattr(fast, name), getattr(ref, name))
+    lean = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
+                   accelerations=False)
+    assert lean.a is None
+    _agree(lean.u, ref.u)
+    _agree(lean.v, ref.v)
+
+
+@pytest.mark.parametrize("chunk", [1, 256, 1000, 5000])
+def test_any_chunk_size_and_extra_rows(chunk):
+    """Chunks shorter than a block (one block each), not a multiple of it, longer than the
+    series; random extra rows ``E x + F p``."""
+    car = rv.vehicles.full_car()
+    rec = newmark_recurrence(car.M, car.C, car.K, 2e-3)
+    rng = np.random.default_rng(chunk)
+    p = rng.normal(size=(3001, car.n_dof)) * 1e3
+    x0 = rng.normal(size=2 * car.n_dof) * 1e-3
+    E, F = rng.normal(size=(3, 2 * car.n_dof)), rng.normal(size=(3, car.n_dof))
+    plan = scan_plan(rec.A, rec.B1, rec.B0, (E, F), chunk=chunk)
+    out = run_scan(plan, p, x0)
+    ref = _stepped(rec.A, rec.B1, rec.B0, p, x0)
+    _agree(out[:, :2 * car.n_dof], ref)
+    _agree(out[:, 2 * car.n_dof:], ref @ E.T + p @ F.T)
+
+
+@pytest.mark.parametrize("wdt", [0.05, 0.5, 2.0])
+def test_undamped_free_vibration_closed_form(wdt):
+    """Average acceleration, undamped: |lam| = 1 and u_i = cos(i 2 arctan(w dt / 2)) exactly
+    (Chopra, Dynamics of Structures, §5.5), over 20 000 steps."""
+    omega = 2 * np.pi
+    dt = wdt / omega
+    M, C, K = np.eye(1), np.zeros((1, 1)), np.full((1, 1), omega ** 2)
+    rec = newmark_recurrence(M, C, K, dt)
+    assert scan_plan(rec.A, rec.B1, rec.B0) is not None
+    nt = 20_000
+    res = newmark(M, C, K, np.zeros((nt, 1)), dt, u0=[1.0], method="filter")
+    i = np.arange(nt)
+    np.testing.assert_allclose(res.u[:, 0], np.cos(i * 2 * np.arctan(wdt / 2)), rtol=0,
+                               atol=1e-9)
+    np.testing.assert_allclose(res.a[:, 0], -omega ** 2 * res.u[:, 0], rtol=0,
+                               atol=1e-9 * omega ** 2)
+
+
+@pytest.mark.parametrize("zeta", [0.01, 0.3, 2.0])
+def test_block_length_keeps_the_growth_bounded(zeta):
+    """The block is the longest power of two (<= 256) with |lam|^-L <= GROWTH_MAX."""
+    omega = 2 * np.pi * 10
+    M, C, K = np.eye(1), np.full((1, 1), 2 * zeta * omega), np.full((1, 1), omega ** 2)
+    rec = newmark_recurrence(M, C, K, 1e-3)
+    smallest = np.abs(np.linalg.eigvals(rec.A)).min()
+    plan = scan_plan(rec.A, rec.B1, rec.B0)
+    L = plan.block
+    assert L in (16, 32, 64, 128, 256)
+    assert smallest ** -L <= GROWTH_MAX
+    assert L == 256 or smallest ** (-2 * L) > GROWTH_MAX
+
+
+def _fallback_cases():
+    k, m = 1e6, 1.0
+    return {
+        # heavily damped and stiff: poles near -2/dt, where average acceleration maps
+        # s -> lam = (1 + s dt/2) / (1 - s dt/2) ~ 0.08, and |lam|^-16 >> 1e4
+        "heavily_damped_stiff": (np.diag([1.0, 2.0]), np.diag([2e3, 1.0]),
+                                 np.array([[5e5, -1e3], [-1e3, 1e3]])),
+        # two free masses joined by a spring, no damping: an undamped rigid-body mode
+        # (lam = 1, defective: u grows linearly)
+        "undamped_rigid_body": (np.eye(2) * m, np.zeros((2, 2)),
+                                np.array([[k, -k], [-k, k]])),
+    }
+
+
+@pytest.mark.parametrize("name", ["heavily_damped_stiff", "undamped_rigid_body"])
+def test_the_scan_declines_where_precision_would_not_hold(name):
+    M, C, K = _fallback_cases()[name]
+    rec = newmark_recurrence(M, C, K, DT)
+    assert scan_plan(rec.A, rec.B1, rec.B0) is None               # newmark falls back
+    p = np.random.default_rng(1).normal(size=(3000, 2)) * 1e3
+    u0, v0 = np.array([1e-3, -2e-3]), np.array([0.1, 0.3])
+    fast = newmark(M, C, K, p, DT, u0=u0, v0=v0, method="filter")
+    ref = newmark(M, C, K, p, DT, u0=u0, v0=v0, method="reference")
+    for name_ in ("u", "v", "a"):
+        _agree(getattr(fast, name_), getattr(ref, name_))
+
+
+@pytest.mark.parametrize("A", [np.array([[0.9, 1.0], [0.0, 0.9]]),       # a Jordan block
+                               np.array([[1.1, 0.0], [0.0, 0.5]]),       # |lam| > 1: grows
+                               np.array([[np.inf, 0.0], [0.0, 0.5]])],   # not finite
+                         ids=["defective", "growing", "not_finite"])
+def test_unsafe_recurrences_have_no_plan(A):
+    assert scan_plan(A, np.eye(2), np.eye(2)) is None
+
+
+def _repeated_cases():
+    k, c = (2 * np.pi * 1.3) ** 2, 0.4
+    return {
+        # two identical uncoupled oscillators: a double pair, diagonalisable
+        "identical_oscillators": (np.eye(2), np.eye(2) * c, np.eye(2) * k),
+        # the same undamped: a double pair on the unit circle
+        "undamped_double_mode": (np.eye(2), np.zeros((2, 2)), np.eye(2) * k),
+        # a damped rigid-body mode: lam = 1 (constant displacement), not defective
+        "damped_rigid_body": (np.eye(2), np.array([[c, 0.0], [0.0, c]]),
+                              np.array([[k, -k], [-k, k]])),
+    }
+
+
+@pytest.mark.parametrize("name", ["identical_oscillators", "undamped_double_mode",
+                                  "damped_rigid_body"])
+def test_repeated_eigenvalues_are_exact(name):
+    M, C, K = _repeated_cases()[name]
+    rec = newmark_recurrence(M, C, K, DT)
+    assert scan_plan(rec.A, rec.B1, rec.B0) is not None           # the scan path is taken
+    rng = np.random.default_rng(2)
+    p = rng.normal(size=(5001, 2))
+    u0, v0 = np.array([1e-2, -3e-2]), np.array([0.2, 0.1])
+    fast = newmark(M, C, K, p, DT, u0=u0, v0=v0, method="filter")
+    ref = newmark(M, C, K, p, DT, u0=u0, v0=v0, method="reference")
+    for name_ in ("u", "v", "a"):
+        _agree(getattr(fast, name_), getattr(ref, name_))
+
+
+@pytest.mark.parametrize("p, x0, match", [(np.zeros((10, 2)), np.zeros(2), "p: expected"),
+                                          (np.zeros(10), np.zeros(2), "p: expected"),
+                                          (np.zeros((10, 1)), np.zeros(3), "x0: expected")])
+def test_bad_input(p, x0, match):
+    rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
+    with pytest.raises(ValueError, match=match):
+        run_scan(scan_plan(rec.A, rec.B1, rec.B0), p, x0)
