@@ -9,13 +9,15 @@ state ``c_b``,
 
     w_{bL+j} = lam^(j+1) (c_b + sum_{l<=j} lam^-(l+1) r_{bL+l}),      j = 0 .. L-1,
 
-one scaled cumulative sum per block, and the block starts follow
-``c_{b+1} = lam^L (c_b + e_b)`` (``e_b`` the block's whole sum), which for a chunk of
-``nblk`` blocks is a small lower-triangular Toeplitz product with entries ``lam^(L(b-b'))``
-(all ``<= 1`` in modulus). The modal inputs are ONE real GEMM of the loads (the complex
-coordinates interleaved as re/im floats; with ``B1 == B0``, as for average acceleration, of
-``p_{i+1} + p_i``) and the outputs ``[x, E x + F p]`` ONE real GEMM of ``[w | p]`` that
-folds ``2 Re(V w)``. Time runs in cache-sized chunks: no series-long temporaries.
+one scaled cumulative sum per block. The block starts follow
+``c_{b+1} = lam^L (c_b + e_b)`` (``e_b`` the block's whole scaled sum, one GEMV per block),
+which for a chunk of ``nblk`` blocks is a small lower-triangular Toeplitz product with
+entries ``lam^(L(b-b'))`` (all ``<= 1`` in modulus); each start is added to its block's
+first scaled input, so the cumulative sum yields the bracket directly. The modal inputs are
+ONE real GEMM of the loads (the complex coordinates interleaved as re/im floats; with
+``B1 == B0`` to round-off, as for average acceleration, of ``p_{i+1} + p_i``) and the
+outputs ``[x, E x + F p]`` ONE real GEMM of ``[w | p]`` that folds ``2 Re(V w)``. Time runs
+in cache-sized chunks: no series-long temporaries.
 
 Precision is decided up front from the eigenvalues: the growth ``|lam|^-L`` inside a block
 stays below :data:`GROWTH_MAX` (``L`` a power of two from the smallest ``|lam|``), and
