@@ -137,7 +137,7 @@ def _fallback_cases():
         "heavily_damped_stiff": (np.diag([1.0, 2.0]), np.diag([2e3, 1.0]),
                                  np.array([[5e5, -1e3], [-1e3, 1e3]])),
         # two free masses joined by a spring, no damping: an undamped rigid-body mode
-        # (lam = 1, defective: u grows linearly)
+        # (lam = 1, defective: u grows linearly; eig splits it to 1 +- 1e-8, |lam| > 1)
         "undamped_rigid_body": (np.eye(2) * m, np.zeros((2, 2)),
                                 np.array([[k, -k], [-k, k]])),
     }
@@ -190,6 +190,21 @@ def test_repeated_eigenvalues_are_exact(name):
     ref = newmark(M, C, K, p, DT, u0=u0, v0=v0, method="reference")
     for name_ in ("u", "v", "a"):
         _agree(getattr(fast, name_), getattr(ref, name_))
+
+
+@pytest.mark.parametrize("freq, dt, zeta", [(0.1, 1e-3, 1.0), (10.0, 1e-3, 1.0),
+                                            (1.0, 1e-2, 1.0 - 1e-6), (10.0, 1e-3, 1.0 - 1e-6),
+                                            (0.01, 1e-2, 1.0 - 1e-6), (1.0, 1e-3, 1.0 + 1e-4)])
+def test_critical_damping_is_exact_or_declined(freq, dt, zeta):
+    """Critical damping makes A defective (a double real eigenvalue with one eigenvector);
+    near it, nearly so: whichever path newmark takes agrees with the loop to 1e-9."""
+    omega = 2 * np.pi * freq
+    M, C, K = np.eye(1), np.full((1, 1), 2 * zeta * omega), np.full((1, 1), omega ** 2)
+    p = np.random.default_rng(0).normal(size=(20_000, 1))
+    fast = newmark(M, C, K, p, dt, u0=[1.0], v0=[0.5], method="filter")
+    ref = newmark(M, C, K, p, dt, u0=[1.0], v0=[0.5], method="reference")
+    for name in ("u", "v", "a"):
+        _agree(getattr(fast, name), getattr(ref, name))
 
 
 @pytest.mark.parametrize("p, x0, match", [(np.zeros((10, 2)), np.zeros(2), "p: expected"),
