@@ -69,7 +69,9 @@ SCHEMES = {"average": (0.5, 0.25), "linear": (0.5, 1.0 / 6.0)}
 @dataclass
 class NewmarkResult:
     """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
-    (``a`` is None when :func:`newmark` was asked not to compute it).
+    (``a`` is None when :func:`newmark` was asked not to compute it). From the fast path
+    ``u``, ``v``, ``a`` may be column views of one (nt, 3n) array (copy one to keep it
+    contiguous).
 
     Attributes
     ----------
