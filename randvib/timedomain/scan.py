@@ -124,7 +124,7 @@ def _block_length(lam) -> int | None:
     smallest = float(np.abs(lam).min())
     if smallest >= 1.0:
         return _BLOCK_MAX
-    if smallest <= GROWTH_MAX ** (-1.0 / _BLOCK_MIN):
+    if smallest < GROWTH_MAX ** (-1.0 / _BLOCK_MIN):            # (0 included)
         return None
     longest = np.log(GROWTH_MAX) / -np.log(smallest)
     return int(min(_BLOCK_MAX, 2 ** int(np.floor(np.log2(longest)))))
