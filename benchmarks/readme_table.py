@@ -65,33 +65,44 @@ HOW = [
     "on far grids snapped to quarter decades so that a sweep's designs share their cached "
     "excitations (against the main evaluator: rtol 1e-9 above the dynamics, 1e-6 below "
     "them, where the modal residues cancel in every form).",
-    "* **Newmark** (`randvib/timedomain/blocked.py`): the recurrence by blocks of 8 steps, "
-    "exact superposition of each block's loads and starting state as one real GEMM for the "
-    "whole record; the starting states by the same method on an 8 times shorter recurrence "
-    "(no eigen-decomposition). Models over 24 DOFs run as real modal second-order sections "
-    "(`scipy.signal.lfilter`, `randvib/timedomain/sections.py`). `accelerations=False` "
-    "skips the accelerations.",
+    "* **Newmark** (`randvib/timedomain/scan.py`): a modal blocked scan. In modal "
+    "coordinates the recurrence is one complex first-order recurrence per mode; within "
+    "blocks of up to 256 steps it is a scaled cumulative sum, the block starts a small "
+    "Toeplitz product per chunk of 2,048 steps, the loads in and `[u, v, a]` out one real "
+    "GEMM each. Taken when the eigenvalues allow it (growth over a block <= 1e4, "
+    "|lambda| <= 1, eigenvectors conditioned below 1e5); otherwise blocks of 8 steps as "
+    "GEMMs (`blocked.py`, exact for defective modes), real modal sections (`sections.py`) "
+    "or the loop. `accelerations=False` skips the accelerations.",
     "* **BLAS threads**: small-matrix hot paths run with one BLAS thread (threadpoolctl); "
     "`rv.set_hot_path_threads(None)` or `RANDVIB_HOT_PATH_THREADS=none` leaves the BLAS "
     "alone.",
     "* **Start-up**: `randvib` and `randvib.road` import lazily (PEP 562), so an analysis "
-    "never imports `scipy.signal`, `scipy.stats` or `scipy.integrate`.",
+    "never imports `scipy.signal`, `scipy.stats` or `scipy.integrate`, and neither does "
+    "`randvib report` (they are imported where a profile is filtered or a quadrature runs).",
+    "* **Excitation**: the road excitation is cached by the values of (road, grid, speed, "
+    "wheels, coherence); the isotropic coherence integral by the road's shape (ISO 8608 "
+    "classes share it, and mirrored track pairs are one: the default report computes 20 "
+    "integrals, not 90).",
+    "* **FRF ratios** are each timed as their own round-robin pair (randvib and one "
+    "baseline in turn): run after python-control (~50 MB allocated a call), any contender "
+    "is slowed by the cold cache and trimmed heap it leaves (randvib 3.1 -> 4.5 ms).",
     "",
     "Why the missed targets are missed (measured on this machine):",
     "",
     "* **FRF floor**: the floor counts the two products at the GEMM rate of a 768³ product; "
     "these products have inner dimensions 12 and 26 and run at 25–29 GFLOP/s in OpenBLAS "
-    "(0.5 ms, not 0.2). The rest of the 4.3 ms is some twenty pieces of 0.05–0.4 ms each "
-    "(eigen-decomposition and real basis 0.2, complex reciprocals and scaling 0.2, stack of "
-    "`[L; sL; s²L]` 0.1, divergence check 0.3, ride indices 0.35, spectra and checks 0.3) "
-    "plus a cold cache after the baselines ran (3.2 ms run alone, 4.3–5 ms interleaved "
-    "with them): within 2x of the floor needs one compiled kernel, not numpy calls.",
+    "(0.5 ms, not 0.2), and with the complex reciprocals and scaling the evaluator alone is "
+    "0.9 ms (2.4x the floor). The rest of the 3.1 ms is some fifteen pieces of 0.02–0.4 ms "
+    "each (eigen-decomposition and real basis 0.4, stack of `[L; sL; s²L]` 0.17, divergence "
+    "check 0.55, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
+    "0.12): within 2x of the floor, or 2x the numpy script, needs one compiled kernel for "
+    "the whole pipeline, not numpy calls.",
     "* **Newmark vs Numba**: the textbook loop does ~200 multiply-adds per step in compiled "
-    "scalar code (100 ns); every numpy/scipy formulation trades the per-step loop for more "
-    "work: blocks of steps as GEMMs ~1,500 multiply-adds per step (the Toeplitz blocks, the "
-    "block starts, the accelerations), modal sections 14 `lfilter` channels (~4 ns per "
-    "sample and channel, 56 ns per step) plus ~1,100 flops per step of modal input and "
-    "output maps. 1.5x would need under 67 ns per step.",
+    "scalar code (94 ns per step at the quick run's 2e5 steps, 160 ns at 1e6, where its "
+    "168 MB of output no longer stays in cache). The scan spends ~120 ns per step in numpy "
+    "calls over cache-sized chunks (output GEMM 29 ns, cumulative sum 21, two complex "
+    "scalings 14, copies 14, first touch of the output 25): 1.1x at 1e6 steps, 0.85x at "
+    "2e5; 1.5x needs a compiled recurrence.",
 ]
 
 

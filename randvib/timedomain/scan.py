@@ -38,7 +38,7 @@ __all__ = ["COND_MAX", "GROWTH_MAX", "ScanPlan", "run_scan", "scan_plan"]
 #: Largest growth ``|lam|^-L`` of the scaled inputs inside a block.
 GROWTH_MAX = 1e4
 #: Largest condition number of the eigenvector matrix ``V``.
-COND_MAX = 1e6
+COND_MAX = 1e5
 _BLOCK_MIN, _BLOCK_MAX = 16, 256
 _CHUNK = 2048          # steps per chunk (L * nblk): the chunk's buffers stay in cache
 
