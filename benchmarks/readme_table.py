@@ -83,9 +83,11 @@ HOW = [
     "wheels, coherence); the isotropic coherence integral by the road's shape (ISO 8608 "
     "classes share it, and mirrored track pairs are one: the default report computes 20 "
     "integrals, not 90).",
-    "* **FRF ratios** are each timed as their own round-robin pair (randvib and one "
-    "baseline in turn): run after python-control (~50 MB allocated a call), any contender "
-    "is slowed by the cold cache and trimmed heap it leaves (randvib 3.1 -> 4.5 ms).",
+    "* **Timing**: each FRF ratio is its own round-robin pair (randvib and one baseline in "
+    "turn), and glibc's allocator is pinned for the whole run (arrays below 32 MiB from "
+    "the heap, never trimmed): with its adaptive default the numpy modal script took 3.3 "
+    "or 4.7 ms depending on what ran before it (fresh pages for its temporaries at every "
+    "call, or not), which had moved this ratio between 0.8 and 1.5.",
     "",
     "Why the missed targets are missed (measured on this machine):",
     "",
@@ -95,8 +97,9 @@ HOW = [
     "0.9 ms (2.4x the floor). The rest of the 3.1 ms is some fifteen pieces of 0.02–0.4 ms "
     "each (eigen-decomposition and real basis 0.4, stack of `[L; sL; s²L]` 0.17, divergence "
     "check 0.55, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
-    "0.12): within 2x of the floor, or 2x the numpy script, needs one compiled kernel for "
-    "the whole pipeline, not numpy calls.",
+    "0.12). The numpy script does the same algebra in complex arithmetic without those "
+    "checks and indices, at about the same time: within 2x of the floor, or 2x the script, "
+    "needs one compiled kernel for the whole pipeline, not numpy calls.",
     "* **Newmark vs Numba**: the textbook loop does ~200 multiply-adds per step in compiled "
     "scalar code (94 ns per step at the quick run's 2e5 steps, 160 ns at 1e6, where its "
     "168 MB of output no longer stays in cache). The scan spends ~120 ns per step in numpy "
@@ -127,6 +130,7 @@ def _describe(name: str, s: dict) -> str:
             f", load average (1 min) "
             f"{load.get('before', ['?'])[0]} before and {load.get('end', ['?'])[0]} after, "
             f"BLAS {_threads(s)}, slycot {'installed' if s.get('slycot') else 'absent'}, "
+            f"malloc {s.get('malloc', 'default')}, "
             f"GEMM rate {s.get('gemm_gflops', float('nan')):.0f} GFLOP/s, floor "
             f"{s.get('floor_mflop', float('nan')):.1f} MFLOP = "
             f"{s.get('frf_floor_ms', float('nan')):.2f} ms, randvib "

@@ -9,7 +9,8 @@
 Every figure is the best of several repeats, the contenders of a ratio timed in turn
 (round-robin, so that a burst of load hits all alike); every baseline is first checked
 equal to randvib to rtol 1e-9 (``baselines/``). The BLAS is limited to one thread for the whole run
-(set before numpy loads) unless ``--blas-threads`` says otherwise. Targets (issue 17):
+(set before numpy loads) unless ``--blas-threads`` says otherwise, and glibc's allocator is
+pinned (no adaptive mmap threshold: see ``_pin_malloc``). Targets (issue 17):
 frf_vs_numpy_modal >= 2, frf_floor_ratio <= 2, sweep_vs_numpy_batched >= 3,
 newmark_vs_numba >= 1.5, import_ratio <= 1.5, report_s < 5.
 """
@@ -110,7 +111,7 @@ def _print(flat: dict, total: float) -> None:
           f"{'loaded' if flat['loaded'] else 'idle'}), {total:.0f} s; load average "
           f"{flat['load_average']}")
     for key, value in flat.items():
-        if isinstance(value, bool | dict | list) or key == "quick":
+        if isinstance(value, bool | dict | list | str) or key == "quick":
             continue
         mark = ""
         if key in TARGETS:
@@ -120,8 +121,32 @@ def _print(flat: dict, total: float) -> None:
         print(f"  {key:<36s}{value:14.4g}  {mark}")
 
 
+def _pin_malloc() -> str:
+    """Fix glibc's allocator so that every contender meets the same one: arrays below
+    32 MiB from the heap (not fresh pages from ``mmap``), the heap never trimmed.
+
+    By default glibc raises its mmap threshold after freeing a large block, so the same
+    baseline took 3.3 or 4.7 ms depending on what ran before it (the numpy modal script's
+    temporaries page-faulting afresh at every call, or not). Pinned, each contender runs at
+    its best, reproducibly. Returns what was done (recorded in the JSON)."""
+    import ctypes
+    import ctypes.util
+
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name or "libc.so.6")
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):
+        return "default (no glibc mallopt)"
+    m_trim_threshold, m_mmap_threshold = -1, -3
+    ok = mallopt(m_mmap_threshold, 32 * 2 ** 20) == 1 and mallopt(m_trim_threshold,
+                                                                    2 ** 30) == 1
+    return "glibc: mmap threshold 32 MiB, no trim" if ok else "default (mallopt refused)"
+
+
 def main(argv=None) -> dict:
     args = _parse(argv)
+    malloc = _pin_malloc()
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[var] = str(args.blas_threads)
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -139,6 +164,7 @@ def main(argv=None) -> dict:
         results = _measure(args.quick)
         load["end"] = load_average()
     flat = _flat(results, args.loaded, load, blas_config(), args.quick)
+    flat["malloc"] = malloc
     _print(flat, time.perf_counter() - t0)
     if args.out:
         with open(args.out, "w") as fh:

@@ -335,7 +335,8 @@ class RideIndices:
         (0.288, '1.344e-03')
         """
         stats = index_stats(res, lines, check=check, fatigue=fatigue)
-        available, _ = _index_plan(tuple(res.spectrum.labels), stats.wheels, tuple(REGISTRY))
+        available, _ = _index_plan(tuple(res.spectrum.labels), stats.wheels,
+                                   tuple(REGISTRY.items()))
         values: dict[str, Any] = {}
         for name, entry in REGISTRY.items():
             if entry.per == "output":
@@ -393,7 +394,7 @@ def index_stats(res: Analysis, lines=None, *, check: bool = True,
     sp = res.spectrum
     labels = sp.labels
     wheels = tuple(w for w in res.vehicle.wheel_names if f"tire.{w}.force" in sp)
-    wanted = list(_index_plan(tuple(labels), wheels, tuple(REGISTRY))[1])
+    wanted = list(_index_plan(tuple(labels), wheels, tuple(REGISTRY.items()))[1])
     if fatigue is not None:
         wanted = [s for s in labels if s in wanted or s in fatigue.outputs]
     variances = sp.variances(wanted, warn=check)       # one pass over the factored spectrum
@@ -422,15 +423,16 @@ def index_stats(res: Analysis, lines=None, *, check: bool = True,
 
 @functools.lru_cache(maxsize=64)
 def _index_plan(labels: tuple[str, ...], wheels: tuple[str, ...],
-                names: tuple[str, ...]) -> tuple[frozenset[str], tuple[str, ...]]:
+                registry: tuple) -> tuple[frozenset[str], tuple[str, ...]]:
     """The registry indices a model with these outputs and wheels has, and the outputs they
-    need (model order): a function of the names alone, so kept for the next design (a loop
-    of analyses would otherwise spend a tenth of its time here). ``names`` (the registry's)
-    is part of the key."""
-    available = frozenset(name for name in names if REGISTRY[name].available(labels, wheels))
-    wanted = needed_outputs([name if REGISTRY[name].per is None else f"max.{name}"
-                             for name in names if name != "speed" and name in available],
-                            labels, wheels)
+    need (model order): a function of the names and the registry's entries (its items are
+    part of the key, so a replaced entry is a new plan), kept for the next design (a loop
+    of analyses would otherwise spend a tenth of its time here)."""
+    available = frozenset(name for name, entry in registry
+                          if entry.available(labels, wheels))
+    wanted = needed_outputs([name if entry.per is None else f"max.{name}"
+                             for name, entry in registry
+                             if name != "speed" and name in available], labels, wheels)
     return available, tuple(wanted)
 
 

@@ -72,3 +72,20 @@ def test_memory_limit_settings(value, expected):
         set_memory_limit("lots")
     with pytest.raises(ValueError, match="must be > 0"):
         set_memory_limit(-1)
+
+
+def test_the_available_memory_is_read_again_after_a_quarter_second(monkeypatch):
+    """A loop of analyses reads /proc/meminfo at most every 0.25 s; a later check sees the
+    memory as it is then."""
+    from randvib import _budget
+
+    readings = iter([8e9, 2e9])
+    monkeypatch.setattr(_budget, "_read_available", lambda: next(readings))
+    clock = [100.0]
+    monkeypatch.setattr(_budget.time, "monotonic", lambda: clock[0])
+    monkeypatch.setattr(_budget, "_last", (-1e9, 0.0))
+    assert _budget._available() == 8e9
+    clock[0] += 0.1
+    assert _budget._available() == 8e9              # the same reading
+    clock[0] += 0.2
+    assert _budget._available() == 2e9              # read again

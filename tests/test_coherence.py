@@ -260,13 +260,52 @@ def test_isotropic_integral_is_shared_by_roads_of_one_shape(level):
     assert len(ISOTROPIC_CACHE) == 3
 
 
-def test_track_matrix_reuses_mirrored_separations():
-    """Four tracks whose separations repeat with both signs (front and rear track widths
-    1.6 and 1.5 m): the matrix equals the pairwise evaluation, gamma_ab = model(y_a - y_b),
-    for a complex model (Shift: the sign matters) and the isotropic one."""
-    from randvib.road import track_coherence_matrix
+class _Plateau(PowerLaw):
+    """A power law flattened below 0.05 cycles/m: another shape, though a PowerLaw."""
 
-    y = [0.8, 0.75, -0.75, -0.8]
+    def _gd(self, n):
+        return self.Gd0 * (np.maximum(n, 0.05) / self.n0) ** (-self.w)
+
+
+def test_a_power_law_subclass_with_its_own_formula_is_not_served_a_plain_power_law():
+    from randvib.road.coherence import ISOTROPIC_CACHE
+
+    n = np.geomspace(0.012, 2.5, 200)
+    ISOTROPIC_CACHE.clear()
+    fresh = Isotropic()(n, 1.6, _Plateau(256e-6, n_min=0.011, n_max=2.83))
+    ISOTROPIC_CACHE.clear()
+    Isotropic()(n, 1.6, ISO8608("C", n_min=0.011, n_max=2.83))
+    served = Isotropic()(n, 1.6, _Plateau(256e-6, n_min=0.011, n_max=2.83))
+    np.testing.assert_allclose(served, fresh, rtol=1e-13, atol=1e-15)
+    assert np.abs(served - Isotropic()(n, 1.6, ISO8608("C", n_min=0.011,
+                                                       n_max=2.83))).max() > 0.05
+
+
+def test_parkhilovskii_tracks_of_other_separations_or_models_are_other_roads():
+    """Two track roads of one model (or of two models) are different values: the excitation
+    cache and the coherence cache must not serve one for the other."""
+    from randvib._memo import value_key
+
+    model = Parkhilovskii(PowerLaw(Gd0=256e-6), PowerLaw(Gd0=256e-6 / 3))
+    other = Parkhilovskii(PowerLaw(Gd0=256e-6), PowerLaw(Gd0=1e-6))
+    assert value_key(model.road(0.2)) != value_key(model.road(2.0))
+    assert value_key(model.road(2.0)) != value_key(other.road(2.0))
+    assert value_key(model.road(2.0)) == value_key(model.road(2.0))
+    n = np.array([0.05, 0.3])
+    np.testing.assert_allclose(model.road(0.2)(n), model.track_psd(n, 0.2), rtol=1e-15)
+
+
+def test_track_matrix_reuses_mirrored_separations():
+    """Four tracks in the order ``track_layout`` gives FL, FR, RL, RR (front and rear track
+    widths 1.6 and 1.5 m), so that FL-RR and FR-RL are the same separation with opposite
+    signs: the matrix equals the pairwise evaluation, gamma_ab = model(y_a - y_b), for a
+    complex model (Shift: the sign matters, gamma(-s) = conj(gamma(s))) and the isotropic
+    one."""
+    from randvib.road import track_coherence_matrix, track_layout
+
+    wheels = [("FL", 1.3, 0.8), ("FR", 1.3, -0.8), ("RL", -1.4, 0.75), ("RR", -1.4, -0.75)]
+    y = [float(v) for v in track_layout(wheels, 1e-6).track_y]
+    assert y == [0.8, -0.8, 0.75, -0.75]
     n = np.geomspace(0.02, 2.0, 50)
     road = ISO8608("C", n_min=0.011, n_max=2.83)
     for model in (Shift(lag=0.4, width=1.6), Isotropic()):

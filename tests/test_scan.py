@@ -68,16 +68,40 @@ def test_scan_equals_the_reference_loop(case, length):
     steps = {"1": 0, "2": 1, "L-1": L - 1, "L": L, "L+1": L + 1, "chunk-1": chunk - 1,
              "chunk": chunk, "chunk+1": chunk + 1, "3 chunks+7": 3 * chunk + 7}[length]
     p = _road_load(car, steps + 8)[:steps + 1]
-    fast = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0, method="filter")
+    n = car.n_dof
+    x0 = np.concatenate([np.zeros(n) if u0 is None else u0, np.zeros(n) if v0 is None else v0])
+    extra = (-rec.Minv @ np.hstack([car.K, car.C]), rec.Minv)     # a from equilibrium
+    fast = run_scan(scan_plan(rec.A, rec.B1, rec.B0, extra), p, x0)
+    ref = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
+                  method="reference")
+    for name, cols in (("u", slice(0, n)), ("v", slice(n, 2 * n)), ("a", slice(2 * n, None))):
+        _agree(fast[:, cols], getattr(ref, name))
+    lean = run_scan(plan, p, x0)                                  # no accelerations
+    assert lean.shape == (p.shape[0], 2 * n)
+    _agree(lean[:, :n], ref.u)
+    _agree(lean[:, n:], ref.v)
+
+
+@pytest.mark.parametrize("case", ["full_car", "linear_acceleration", "initial_state"])
+def test_newmark_takes_the_scan_on_long_records(case, monkeypatch):
+    """From SCAN_MIN_STEPS steps on, newmark runs the scan (and equals the loop); shorter
+    records of small models go by blocks of steps (the scan is not even planned)."""
+    import importlib
+
+    nm = importlib.import_module("randvib.timedomain.newmark")   # (the module, not the function)
+    car, scheme, u0, v0 = _case(case)
+    p = _road_load(car, nm.SCAN_MIN_STEPS + 5)
+    planned = []
+    real_plan = nm.scan_plan
+    monkeypatch.setattr(nm, "scan_plan", lambda *a, **k: planned.append(1) or real_plan(*a, **k))
+    fast = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0)
+    assert planned == [1]
     ref = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
                   method="reference")
     for name in ("u", "v", "a"):
         _agree(getattr(fast, name), getattr(ref, name))
-    lean = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
-                   accelerations=False)
-    assert lean.a is None
-    _agree(lean.u, ref.u)
-    _agree(lean.v, ref.v)
+    newmark(car.M, car.C, car.K, p[:nm.SCAN_MIN_STEPS - 1], DT, scheme=scheme)
+    assert planned == [1]
 
 
 @pytest.mark.parametrize("chunk", [1, 256, 1000, 5000])
@@ -214,3 +238,58 @@ def test_bad_input(p, x0, match):
     rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
     with pytest.raises(ValueError, match=match):
         run_scan(scan_plan(rec.A, rec.B1, rec.B0), p, x0)
+
+
+def test_no_step_is_an_error():
+    rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
+    with pytest.raises(ValueError, match="p: needs at least one time step"):
+        run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((0, 1)), np.zeros(2))
+
+
+@pytest.mark.parametrize("shapes, match", [
+    (((2, 3), (2, 1), (2, 1), None), "A: expected a square matrix"),
+    (((2, 2), (3, 1), (3, 1), None), r"B1: expected shape \(2, n_in\)"),
+    (((2, 2), (2, 1), (2, 2), None), "B0: expected the shape of B1"),
+    (((2, 2), (2, 1), (2, 1), ((1, 3), (1, 1))), r"extra: E expected shape \(e, 2\)"),
+    (((2, 2), (2, 1), (2, 1), ((1, 2), (2, 1))), r"extra: F expected shape \(1, 1\)")])
+def test_mismatched_shapes_name_the_matrix(shapes, match):
+    a, b1, b0, extra = shapes
+    extra = None if extra is None else tuple(np.zeros(s) for s in extra)
+    with pytest.raises(ValueError, match=match):
+        scan_plan(0.5 * np.eye(*a) if a[0] == a[1] else np.zeros(a), np.zeros(b1),
+                  np.zeros(b0), extra)
+
+
+@pytest.mark.parametrize("vehicle, dt, declined", [("quarter_car", 1e-7, True),
+                                                    ("full_car", 1e-5, True),
+                                                    ("full_car", 1e-4, False),
+                                                    ("quarter_car", 1e-4, False)])
+def test_a_step_far_below_the_periods_is_declined(vehicle, dt, declined):
+    """lam -> 1 amplifies the modal rounding by 1 / |1 - lam| (reviewer's measurement: the
+    quarter car at dt = 1e-7 differed from the loop by 3e-9): the plan declines where
+    eps cond(V) / min |1 - lam| > ROUNDING_MAX, and where it is taken each output column
+    equals the loop to 1e-9 of its own largest value over 40 000 steps."""
+    car = getattr(rv.vehicles, vehicle)()
+    rec = newmark_recurrence(car.M, car.C, car.K, dt)
+    plan = scan_plan(rec.A, rec.B1, rec.B0)
+    assert (plan is None) == declined
+    if plan is not None:
+        rng = np.random.default_rng(3)
+        p = np.cumsum(rng.normal(size=(40_000, car.n_dof)), axis=0)
+        got = run_scan(plan, p, np.zeros(2 * car.n_dof))
+        ref = _stepped(rec.A, rec.B1, rec.B0, p, np.zeros(2 * car.n_dof))
+        err = np.abs(got - ref).max(axis=0) / np.abs(ref).max(axis=0)
+        assert err.max() <= 1e-9, err.max()
+
+
+def test_block_start_matrix_is_bounded_for_large_models():
+    """A 100-DOF spring chain with a 16-step block: the chunk's block-start matrix stays
+    within 4 MB (it grew as (k, 129, 129) complex, 27 MB, before)."""
+    n = 100
+    K = 2e5 * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    C = 2e2 * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    rec = newmark_recurrence(np.eye(n), C, K, 5e-3)
+    plan = scan_plan(rec.A, rec.B1, rec.B0)
+    assert plan is not None and plan.carry.nbytes <= 4e6
+    p = np.random.default_rng(0).normal(size=(700, n))
+    _agree(run_scan(plan, p, np.zeros(2 * n)), _stepped(rec.A, rec.B1, rec.B0, p, np.zeros(2 * n)))

@@ -60,12 +60,6 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(8)
 ISOTROPIC_CACHE = ValueCache(max_entries=64, max_bytes=32e6)
 
 
-def _shape_of(model: RoadPSD) -> object:
-    """A value equal for road models that differ only by a constant factor (a power law of
-    any level and reference frequency: ``Gd0 (n/n0)^-w = (Gd0 n0^w) n^-w``), else the model."""
-    if isinstance(model, PowerLaw):
-        return ("power law", float(model.w), model.n_min, model.n_max)
-    return model
 
 
 def _n_array(n) -> np.ndarray:
@@ -251,7 +245,7 @@ class Isotropic(Coherence):
             pos = x > 0
             out[pos] = x[pos] * special.k1(x[pos])
             return out
-        key = ("isotropic", _shape_of(model), float(B), self.eta_max, n)
+        key = (type(self), model.shape_key(), float(B), self.eta_max, n)
         return np.array(ISOTROPIC_CACHE.get(key, lambda: self._numeric(n, B, model)))
 
     @staticmethod
@@ -410,16 +404,7 @@ class Parkhilovskii(Coherence):
         >>> bool(road(0.3) == model.track_psd(0.3, 2.0))
         True
         """
-        outer = self
-
-        class _Track(RoadPSD):
-            def _gd(self, n):
-                return outer.track_psd(n, separation)
-
-            def _describe(self):
-                return f"Parkhilovskii track, B={separation}"
-
-        return _Track()
+        return _ParkhilovskiiTrack(self, float(separation))
 
     def _gamma(self, n, sep, road):
         gf = self.mean_psd(n)
@@ -428,6 +413,22 @@ class Parkhilovskii(Coherence):
         out = np.zeros(n.shape)
         np.divide(gf - gc, den, out=out, where=den > 0)
         return out
+
+
+class _ParkhilovskiiTrack(RoadPSD):
+    """The track PSD of a :class:`Parkhilovskii` model (its :meth:`~Parkhilovskii.road`):
+    the model and the separation are attributes, so that caches keyed by value tell two
+    tracks apart."""
+
+    def __init__(self, model: Parkhilovskii, separation: float):
+        self.model = model
+        self.separation = separation
+
+    def _gd(self, n):
+        return self.model.track_psd(n, self.separation)
+
+    def _describe(self):
+        return f"Parkhilovskii track, B={self.separation}"
 
 
 class Shift(Coherence):

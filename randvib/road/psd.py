@@ -111,6 +111,28 @@ class RoadPSD:
     def _gd(self, n: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def shape_key(self) -> object:
+        """A value equal for road models that differ only by a constant factor.
+
+        Quantities that depend on the PSD's shape but not its level (the coherence of an
+        isotropic surface) are cached under it. By default the model itself (compared by
+        value); a power law of the library's formula answers ``("power law", w, n_min,
+        n_max)``: ``Gd0 (n/n0)^-w = (Gd0 n0^w) n^-w`` at any level and ``n0``.
+
+        Returns
+        -------
+        object
+            Hashable by :func:`randvib._memo.value_key` (a tuple or the model).
+
+        Examples
+        --------
+        >>> ISO8608("A").shape_key() == ISO8608("H").shape_key()
+        True
+        >>> ISO8608("A", n_max=2.83).shape_key() == ISO8608("A").shape_key()
+        False
+        """
+        return self
+
     def __call__(self, n) -> Any:
         """One-sided PSD Gd(n) [m³] at spatial frequencies ``n`` [cycles/m] (n >= 0): an
         array, or a float for a scalar ``n``."""
@@ -374,6 +396,28 @@ class PowerLaw(RoadPSD):
 
     def _gd(self, n):
         return self.Gd0 * (n / self.n0) ** (-self.w)
+
+    _formula = _gd          # (what shape_key compares a subclass's _gd with)
+
+    def shape_key(self) -> object:
+        """``("power law", w, n_min, n_max)`` when the PSD is this class's formula (a
+        subclass that changes ``_gd`` or ``__call__`` is keyed by its value); see
+        :meth:`RoadPSD.shape_key`.
+
+        Returns
+        -------
+        object
+            The key.
+
+        Examples
+        --------
+        >>> PowerLaw(1e-6, w=2.5, n0=0.1).shape_key() == PowerLaw(3e-4, w=2.5, n0=1.0).shape_key()
+        True
+        """
+        cls = type(self)
+        if cls._gd is cls._formula and cls.__call__ is RoadPSD.__call__:
+            return ("power law", float(self.w), self.n_min, self.n_max)
+        return self
 
     def _describe(self):
         band = "" if self.n_min is None and self.n_max is None else \

@@ -20,10 +20,12 @@ Constant matrices (:func:`newmark`): because equilibrium holds at every step
 Two implementations are kept: a plain allocation-free loop (the reference) and a fast path
 that takes the first of these whose precision holds for the matrices:
 
-1. the modal blocked scan (:mod:`randvib.timedomain.scan`, any size): in modal coordinates
+1. the modal blocked scan (:mod:`randvib.timedomain.scan`, records of at least
+   :data:`SCAN_MIN_STEPS` steps, any size of model): in modal coordinates
    ``A = V diag(lam) V^-1``, blocks of steps as scaled cumulative sums, the loads in and
    ``[u, v, a]`` out as one real GEMM each; taken when the eigenvalues decay slowly enough
-   over a block, ``|lam| <= 1`` and ``V`` is well conditioned (not for defective modes);
+   over a block, ``|lam| <= 1``, ``V`` is well conditioned (not for defective modes) and
+   ``dt`` is not far below the slowest period;
 2. blocks of steps (:mod:`randvib.timedomain.blocked`, up to :data:`MAX_DOF` DOFs): within a
    block the states are exact superpositions of the block's loads and its starting state,
    so all blocks at once are three real GEMMs, and the starting states follow a recurrence
@@ -64,6 +66,9 @@ __all__ = ["NewmarkConstants", "NewmarkResult", "equilibrium_acceleration", "new
            "newmark_recurrence", "newmark_step", "newmark_varying"]
 
 SCHEMES = {"average": (0.5, 0.25), "linear": (0.5, 1.0 / 6.0)}
+#: Fewest steps for which a model of up to ``MAX_DOF`` DOFs runs as a modal scan (shorter
+#: records by blocks of steps: measured faster below ~2e4 steps on the vehicle models).
+SCAN_MIN_STEPS = 20_000
 
 
 @dataclass
@@ -480,7 +485,10 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
     n = K.shape[0]
     # a = Minv (p - K u - C v): rows of the same products when asked
     extra = (-rec.Minv @ np.hstack([K, C]), rec.Minv) if accelerations else None
-    plan = scan_plan(rec.A, rec.B1, rec.B0, extra)
+    # the scan's set-up (an eigen-decomposition, the block-start matrices) pays off on long
+    # records; short ones of small models go by blocks of steps
+    plan = scan_plan(rec.A, rec.B1, rec.B0, extra) \
+        if p.shape[0] >= SCAN_MIN_STEPS or n > MAX_DOF else None
     if plan is not None:                          # [u, v, a]: column views of one array
         states = run_scan(plan, p, x0)
         return states[:, :2 * n], (states[:, 2 * n:] if accelerations else None)
@@ -535,11 +543,12 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         Initial displacement and velocity (default zero); the initial acceleration follows
         from equilibrium.
     method : {"auto", "filter", "reference"}
-        ``"filter"`` (also the default ``"auto"``): the fastest exact path whose precision
-        holds for these matrices — the modal blocked scan (:mod:`.scan`) when the
-        eigenvalues allow it, else blocks of steps as GEMMs (up to 24 DOFs), else real
-        modal sections through ``scipy.signal.lfilter``, else the loop; ``"reference"``:
-        the plain step-by-step loop.
+        ``"filter"`` (also the default ``"auto"``): a fast path whose precision holds for
+        these matrices — the modal blocked scan (:mod:`.scan`) when the eigenvalues allow
+        it and the record has at least :data:`SCAN_MIN_STEPS` steps (or the model more
+        than 24 DOFs), else blocks of steps as GEMMs (up to 24 DOFs), else real modal
+        sections through ``scipy.signal.lfilter``, else the loop; ``"reference"``: the
+        plain step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
         about a third of the time.

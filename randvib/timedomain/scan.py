@@ -33,12 +33,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["COND_MAX", "GROWTH_MAX", "ScanPlan", "run_scan", "scan_plan"]
+__all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "scan_plan"]
 
 #: Largest growth ``|lam|^-L`` of the scaled inputs inside a block.
 GROWTH_MAX = 1e4
 #: Largest condition number of the eigenvector matrix ``V``.
 COND_MAX = 1e5
+#: Largest ``eps cond(V) / min |1 - lam|`` (over the modes not within 1e-9 of 1): a time
+#: step far below the slowest period puts ``lam`` near 1, and the modal coordinates'
+#: rounding, amplified by ``1 / |1 - lam|``, then shows against the loop (measured: the
+#: scan's difference from the loop is 0.1–0.3 times this measure over the whole record, up
+#: to 20 times on its smallest column).
+ROUNDING_MAX = 1e-10
+_CARRY_BYTES = 4e6     # the block-start matrix of a chunk: at most this
 _BLOCK_MIN, _BLOCK_MAX = 16, 256
 _CHUNK = 2048          # steps per chunk (L * nblk): the chunk's buffers stay in cache
 
@@ -104,7 +111,15 @@ def _kept_modes(A):
     lam, V = np.linalg.eig(A)
     if not np.isfinite(lam).all() or not np.isfinite(V).all():
         return None
-    if np.abs(lam).max() > 1.0 + 1e-12 or np.linalg.cond(V) > COND_MAX:
+    cond = float(np.linalg.cond(V))
+    if np.abs(lam).max() > 1.0 + 1e-12 or cond > COND_MAX:
+        return None
+    # lam -> 1 (dt far below a period) amplifies the modal rounding by 1 / |1 - lam|; a
+    # mode within 1e-9 of 1 (a damped rigid body: exactly 1) is an accumulator over any
+    # record, its rounding growing with the steps as in the loop
+    gap = np.abs(1.0 - lam)
+    moving = gap[gap > 1e-9]
+    if moving.size and np.finfo(float).eps * cond / float(moving.min()) > ROUNDING_MAX:
         return None
     tol = 1e-12 * max(1.0, float(np.abs(lam).max()))
     up, down = lam[lam.imag > tol], lam[lam.imag < -tol]
@@ -158,6 +173,11 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     -------
     ScanPlan or None
 
+    Raises
+    ------
+    ValueError
+        If the shapes of ``A``, ``B1``, ``B0`` or ``extra`` do not fit together.
+
     Examples
     --------
     Heavy damping makes ``|lam|`` small, the growth inside a 16-step block too large: None.
@@ -168,15 +188,18 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     >>> scan_plan(rec.A, rec.B1, rec.B0) is None
     True
     """
-    modes = _kept_modes(np.asarray(A, dtype=float))
+    A = np.asarray(A, dtype=float)
+    B1, B0 = np.asarray(B1, dtype=float), np.asarray(B0, dtype=float)
+    _check_shapes(A, B1, B0, extra)
+    modes = _kept_modes(A)
     if modes is None:
         return None
     lam, Vk, Gk, weight = modes
     L = _block_length(lam)
     if L is None:
         return None
-    nblk = max(1, int(chunk) // L)
-    B1, B0 = np.asarray(B1, dtype=float), np.asarray(B0, dtype=float)
+    # blocks per chunk: the chunk's steps, with a block-start matrix of bounded size
+    nblk = max(1, min(int(chunk) // L, int(np.sqrt(_CARRY_BYTES / (16.0 * lam.size))) - 1))
     scale = np.abs(B1).max(axis=1, keepdims=True)           # per row: u and v differ
     same = bool((np.abs(B1 - B0) <= 1e-13 * scale).all())   # B1 == B0 to round-off
     load_map = _interleaved(Gk @ B1) if same else np.vstack([_interleaved(Gk @ B1),
@@ -196,6 +219,24 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     return ScanPlan(L, nblk, Gk, load_map, same, output_map, lam[None, :] ** -j,
                     lam[None, :] ** j, _carry_matrix(lam ** L, nblk),
                     None if extra is None else (E, F))
+
+
+def _check_shapes(A, B1, B0, extra) -> None:
+    """Raise ValueError naming the first matrix whose shape does not fit ``A`` (m, m)."""
+    if A.ndim != 2 or A.shape[0] != A.shape[1]:
+        raise ValueError(f"A: expected a square matrix, got shape {A.shape}")
+    m = A.shape[0]
+    if B1.ndim != 2 or B1.shape[0] != m:
+        raise ValueError(f"B1: expected shape ({m}, n_in), got {B1.shape}")
+    if B0.shape != B1.shape:
+        raise ValueError(f"B0: expected the shape of B1 {B1.shape}, got {B0.shape}")
+    if extra is not None:
+        E, F = (np.asarray(a) for a in extra)
+        if E.ndim != 2 or E.shape[1] != m:
+            raise ValueError(f"extra: E expected shape (e, {m}), got {E.shape}")
+        if F.shape != (E.shape[0], B1.shape[1]):
+            raise ValueError(f"extra: F expected shape ({E.shape[0]}, {B1.shape[1]}), got "
+                             f"{F.shape}")
 
 
 def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
@@ -223,10 +264,18 @@ def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
     x0 : numpy.ndarray (m,)
         State at step 0 [units of ``x``].
 
+    Loads are not checked for NaN or inf here (a NaN propagates);
+    :func:`randvib.timedomain.newmark` checks them before calling.
+
     Returns
     -------
     numpy.ndarray (nt, m [+ e])
         The states, then the extra outputs (row 0 from ``x0`` and ``p_0``).
+
+    Raises
+    ------
+    ValueError
+        If ``p`` has no step or the shapes of ``p`` or ``x0`` do not fit the plan.
 
     Examples
     --------
@@ -249,6 +298,8 @@ def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
     if x0.shape != (m,):
         raise ValueError(f"x0: expected shape ({m},), got {x0.shape}")
     nt = p.shape[0]
+    if nt < 1:
+        raise ValueError("p: needs at least one time step, got 0")
     out = np.empty((nt, plan.output_map.shape[1]))
     out[0, :m] = x0
     if plan.extra is not None:
