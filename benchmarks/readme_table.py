@@ -104,8 +104,13 @@ HOW = [
     "scalar code (94 ns per step at the quick run's 2e5 steps, 160 ns at 1e6, where its "
     "168 MB of output no longer stays in cache). The scan spends ~120 ns per step in numpy "
     "calls over cache-sized chunks (output GEMM 29 ns, cumulative sum 21, two complex "
-    "scalings 14, copies 14, first touch of the output 25): 1.1x at 1e6 steps, 0.85x at "
+    "scalings 14, copies 14, first touch of the output 25): 1.1x at 1e6 steps, 0.9x at "
     "2e5; 1.5x needs a compiled recurrence.",
+    "* **Sweep vs batched numpy** (at the target's edge): with the allocator pinned the "
+    "baseline no longer page-faults on its temporaries (3.4–3.6x before the pin). Of "
+    "randvib's 0.34 ms per design, 53 % are the response products, 19 % the divergence "
+    "check (34 far frequencies per design, which the baseline does not make) and 11 % the "
+    "eigen-decompositions.",
 ]
 
 
