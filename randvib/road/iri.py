@@ -164,9 +164,10 @@ class GoldenCarRun:
         slope = (y[k:] - y[:m]) / (k * self.dx)
         out = np.zeros(m)
         zf = np.empty(4, complex)
+        from scipy import signal  # deferred: ~0.3 s to import
+
         for j in range(4):                   # four first-order modal recursions (lfilter)
             a, b, w0 = self._a[j], self._b[j], cast(np.ndarray, self._zi)[j]
-            from scipy import signal  # deferred: ~0.3 s to import
             wj, z = signal.lfilter([b], [1.0, -a], slope, zi=np.array([a * w0]))
             out += (self._car.c[j] * wj).real
             zf[j] = z[0] / a

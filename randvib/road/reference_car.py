@@ -189,8 +189,9 @@ def _uniform_run(y: np.ndarray, dx: float, car: dict, smoothing: bool, x0: float
     w0 = carm.initial_state(s0)
     slope = (y[k:] - y[:-k]) / (k * dx)
     out = np.zeros(slope.size)
+    from scipy import signal  # deferred: ~0.3 s to import
+
     for j in range(4):
-        from scipy import signal  # deferred: ~0.3 s to import
         wj, _ = signal.lfilter([b[j]], [1.0, -a[j]], slope, zi=np.array([a[j] * w0[j]]))
         out += (carm.c[j] * wj).real
     mid = x0 + (np.arange(slope.size) + k / 2.0) * dx
