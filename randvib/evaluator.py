@@ -311,8 +311,7 @@ class Evaluator:
                                                       exc.history) from exc
                 ri = RideIndices.from_analysis(res, check=False, fatigue=self.fatigue)
                 for name in self.indices:
-                    out[name][d] = res.speed if parse_index_name(name).index.field == \
-                        "speed" else index_value(ri, name)
+                    out[name][d] = index_value(ri, name)       # (speed too: ri.speed)
                 modes = res.vehicle.modes()
                 self._check_resolution(half_power_points(modes.frequency_hz,
                                                          modes.damping_ratio, self.f))
