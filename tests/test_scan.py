@@ -293,3 +293,22 @@ def test_block_start_matrix_is_bounded_for_large_models():
     assert plan is not None and plan.carry.nbytes <= 4e6
     p = np.random.default_rng(0).normal(size=(700, n))
     _agree(run_scan(plan, p, np.zeros(2 * n)), _stepped(rec.A, rec.B1, rec.B0, p, np.zeros(2 * n)))
+
+
+def test_a_declined_scan_shares_its_eigen_decomposition_with_the_sections(monkeypatch):
+    """A 30-DOF heavily damped chain (|lam| down to ~0.1: the scan declines, the modal
+    sections run): one eigen-decomposition for both, and the result is the loop's."""
+    n = 30
+    lap = 2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1)
+    M, C, K = np.eye(n), 2e3 * lap, 1e6 * lap
+    rec = newmark_recurrence(M, C, K, 2e-3)
+    assert scan_plan(rec.A, rec.B1, rec.B0) is None
+    calls = []
+    real_eig = np.linalg.eig
+    monkeypatch.setattr(np.linalg, "eig", lambda a: calls.append(1) or real_eig(a))
+    p = np.random.default_rng(5).normal(size=(400, n))
+    fast = newmark(M, C, K, p, 2e-3)
+    assert calls == [1]
+    ref = newmark(M, C, K, p, 2e-3, method="reference")
+    for name in ("u", "v", "a"):
+        _agree(getattr(fast, name), getattr(ref, name))

@@ -487,8 +487,12 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
     extra = (-rec.Minv @ np.hstack([K, C]), rec.Minv) if accelerations else None
     # the scan's set-up (an eigen-decomposition, the block-start matrices) pays off on long
     # records; short ones of small models go by blocks of steps
-    plan = scan_plan(rec.A, rec.B1, rec.B0, extra) \
-        if p.shape[0] >= SCAN_MIN_STEPS or n > MAX_DOF else None
+    eig = None
+    plan = None
+    if p.shape[0] >= SCAN_MIN_STEPS or n > MAX_DOF:
+        # (the eigen-decomposition, once: the modal sections reuse it if the scan declines)
+        eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
+        plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
     if plan is not None:                          # [u, v, a]: column views of one array
         states = run_scan(plan, p, x0)
         return states[:, :2 * n], (states[:, 2 * n:] if accelerations else None)
@@ -496,7 +500,7 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
         if extra is None:
             return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None
         return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
-    sec = modal_sections(rec.A, rec.B1, rec.B0)
+    sec = modal_sections(rec.A, rec.B1, rec.B0, eig)
     x = run_sections(sec, p, x0).T if sec is not None else _loop(rec, p, x0)
     return x, (x @ extra[0].T + p @ extra[1].T if extra is not None else None)
 

@@ -103,12 +103,13 @@ class ScanPlan:
     extra: tuple[np.ndarray, np.ndarray] | None
 
 
-def _kept_modes(A):
+def _kept_modes(A, eig=None):
     """Eigenvalues, eigenvectors and ``V^-1`` rows kept (one of each pair) and their
-    weights, or None when ``A`` fails the precision guard."""
+    weights, or None when ``A`` fails the precision guard (``eig``: ``np.linalg.eig(A)``
+    if already made)."""
     if not np.isfinite(A).all():
         return None
-    lam, V = np.linalg.eig(A)
+    lam, V = np.linalg.eig(A) if eig is None else eig
     if not np.isfinite(lam).all() or not np.isfinite(V).all():
         return None
     cond = float(np.linalg.cond(V))
@@ -153,7 +154,8 @@ def _interleaved(G) -> np.ndarray:
     return R
 
 
-def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
+def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK,
+              eig: tuple[np.ndarray, np.ndarray] | None = None) -> ScanPlan | None:
     """The :class:`ScanPlan` of ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i``, or None when the
     scan would lose precision (see the module docstring: use another path then).
 
@@ -168,6 +170,8 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
         ``E = -M^-1 [K, C]``, ``F = M^-1``).
     chunk : int, default 2048
         Steps per chunk (rounded to whole blocks).
+    eig : tuple of numpy.ndarray, optional
+        ``np.linalg.eig(A)`` when the caller has it already (shared with a fallback path).
 
     Returns
     -------
@@ -191,7 +195,7 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK) -> ScanPlan | None:
     A = np.asarray(A, dtype=float)
     B1, B0 = np.asarray(B1, dtype=float), np.asarray(B0, dtype=float)
     _check_shapes(A, B1, B0, extra)
-    modes = _kept_modes(A)
+    modes = _kept_modes(A, eig)
     if modes is None:
         return None
     lam, Vk, Gk, weight = modes

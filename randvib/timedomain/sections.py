@@ -55,10 +55,11 @@ class ModalSections:
     C_prev: np.ndarray
 
 
-def modal_sections(A, B1, B0) -> ModalSections | None:
+def modal_sections(A, B1, B0, eig=None) -> ModalSections | None:
     """The real modal sections of ``x_{i+1} = A x_i + B1 p_{i+1} + B0 p_i``; None when the
-    eigenvectors of ``A`` are ill-conditioned (nearly defective: use a step-by-step loop)."""
-    lam, V = np.linalg.eig(A)
+    eigenvectors of ``A`` are ill-conditioned (nearly defective: use a step-by-step loop).
+    ``eig``: ``np.linalg.eig(A)`` if the caller has made it already."""
+    lam, V = np.linalg.eig(A) if eig is None else eig
     if not np.isfinite(lam).all() or np.linalg.cond(V) > _COND_MAX:
         return None
     Vinv = np.linalg.inv(V)
