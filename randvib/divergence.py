@@ -37,11 +37,14 @@ __all__ = ["EndBehaviour", "check_input_coverage", "divergent_outputs", "end_beh
 
 _EXCITED = 1e-12        # relative size below which a residue cancels
 _ZERO = 1e-14           # far PSD below this share of the uncancelled one: it vanishes
-_POINTS = 17            # points per far band (a decade)
+_POINTS = 17            # a far band (a decade) is a 17-point log grid ...
+_ENDS = _POINTS // 3    # ... of which only the first and last 5 are evaluated
 
 
 def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarray, np.ndarray]:
-    """The far bands [Hz]: a decade below ``f_lo`` and a decade above ``f_hi``."""
+    """The far bands [Hz]: a decade below ``f_lo`` and a decade above ``f_hi``, each the
+    first and last ``_ENDS`` points of a ``_POINTS``-point log grid (the slope is read off
+    the means of these two ends; the points between them were never used)."""
     fn = fn[np.isfinite(fn) & (fn > 0)]
     xs = np.array([w[1] for w in wheel_positions])
     ys = np.array([w[2] for w in wheel_positions])
@@ -54,12 +57,14 @@ def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarra
     f_hi = 10.0 ** (np.ceil(4.0 * np.log10(f_hi)) / 4.0)
     # (a decade each: exp of a linear grid is geomspace without its per-call overhead)
     decade = np.linspace(-np.log(10.0), 0.0, _POINTS)
+    decade = np.concatenate([decade[:_ENDS], decade[-_ENDS:]])
     return np.exp(np.log(f_lo) + decade), np.exp(np.log(10.0 * f_hi) + decade)
 
 
 def _band_slope(f: np.ndarray, G: np.ndarray) -> np.ndarray:
-    """Log-log slope between the means of the first and last third of a band (..., nf)."""
-    k = max(len(f) // 3, 1)
+    """Log-log slope between the means of the first and last half of a band's points
+    (..., nf): the two ends of a far band (:func:`_far_grids`)."""
+    k = max(len(f) // 2, 1)
     lo, hi = G[..., :k].sum(axis=-1), G[..., -k:].sum(axis=-1)        # (means: k cancels)
     logf = np.log(f)
     with np.errstate(divide="ignore", invalid="ignore"):
