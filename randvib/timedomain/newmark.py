@@ -74,9 +74,10 @@ SCAN_MIN_STEPS = 20_000
 @dataclass
 class NewmarkResult:
     """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
-    (``a`` is None when :func:`newmark` was asked not to compute it). From the fast path
-    ``u``, ``v``, ``a`` may be column views of one (nt, 3n) array (copy one to keep it
-    contiguous).
+    (``a`` is None when :func:`newmark` was asked not to compute it). From the modal scan
+    (the default path of long records) each is a C-contiguous array of its own; from the
+    other fast paths ``u`` and ``v`` may be column views of one (nt, 2n) array (copy one
+    to keep it contiguous).
 
     Attributes
     ----------
@@ -480,8 +481,8 @@ def _loop(rec: Recurrence, p: np.ndarray, x0: np.ndarray) -> np.ndarray:
 
 
 def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
-    """The states ``[u, v]`` (nt, 2n) and the accelerations (or None) by the first exact
-    fast path: the modal scan, blocks of steps (small models), modal sections, the loop."""
+    """``u``, ``v`` (nt, n) and the accelerations (or None) by the first exact fast path:
+    the modal scan, blocks of steps (small models), modal sections, the loop."""
     n = K.shape[0]
     # a = Minv (p - K u - C v): rows of the same products when asked
     extra = (-rec.Minv @ np.hstack([K, C]), rec.Minv) if accelerations else None
@@ -493,16 +494,19 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
         # (the eigen-decomposition, once: the modal sections reuse it if the scan declines)
         eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
         plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
-    if plan is not None:                          # [u, v, a]: column views of one array
-        states = run_scan(plan, p, x0)
-        return states[:, :2 * n], (states[:, 2 * n:] if accelerations else None)
+    if plan is not None:                          # u, v (and a): an array each
+        parts = run_scan(plan, p, x0, split=[n] * (3 if accelerations else 2))
+        return parts[0], parts[1], (parts[2] if accelerations else None)
     if n <= MAX_DOF:
         if extra is None:
-            return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None
-        return run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
+            x, a = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None
+        else:
+            x, a = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0, extra)
+        return x[:, :n], x[:, n:], a
     sec = modal_sections(rec.A, rec.B1, rec.B0, eig)
     x = run_sections(sec, p, x0).T if sec is not None else _loop(rec, p, x0)
-    return x, (x @ extra[0].T + p @ extra[1].T if extra is not None else None)
+    a = x @ extra[0].T + p @ extra[1].T if extra is not None else None
+    return x[:, :n], x[:, n:], a
 
 
 def _check_stability(M, K, constants: NewmarkConstants) -> None:
@@ -595,8 +599,7 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     x0 = np.concatenate([u0, v0])
     with hot_path():
         if method in ("auto", "filter"):
-            x, a = _fast_path(rec, Km, Cm, p, x0, accelerations)
-            u, v = x[:, :n], x[:, n:]
+            u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations)
         else:
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]

@@ -29,6 +29,8 @@ the eigenvalues are not finite or do not come in conjugate pairs.
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -255,7 +257,8 @@ def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
     return mat
 
 
-def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
+def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None
+             ) -> np.ndarray | list[np.ndarray]:
     """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
     (nt, n_in) from ``x0`` (m,).
 
@@ -267,19 +270,26 @@ def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
         Loads [units of ``p``], ``p_i`` at step ``i``.
     x0 : numpy.ndarray (m,)
         State at step 0 [units of ``x``].
+    split : sequence of int, optional
+        Widths of consecutive column groups of the outputs (summing to ``m [+ e]``), each
+        returned as its own C-contiguous array (e.g. ``[n, n, n]`` for Newmark's ``u``,
+        ``v``, ``a``): written there directly, no copy, and every array small enough to
+        be reused by the allocator where one wide array would be fresh pages each call.
 
     Loads are not checked for NaN or inf here (a NaN propagates);
     :func:`randvib.timedomain.newmark` checks them before calling.
 
     Returns
     -------
-    numpy.ndarray (nt, m [+ e])
-        The states, then the extra outputs (row 0 from ``x0`` and ``p_0``).
+    numpy.ndarray (nt, m [+ e]), or list of numpy.ndarray with ``split``
+        The states, then the extra outputs (row 0 from ``x0`` and ``p_0``); with ``split``
+        their column groups, (nt, width) each.
 
     Raises
     ------
     ValueError
-        If ``p`` has no step or the shapes of ``p`` or ``x0`` do not fit the plan.
+        If ``p`` has no step, the shapes of ``p`` or ``x0`` do not fit the plan, or the
+        widths of ``split`` are not positive or do not add up to the outputs.
 
     Examples
     --------
@@ -292,6 +302,10 @@ def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
     >>> x = run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((5000, 1)), [1.0, 0.0])
     >>> round(float(np.abs(x[:, 0]).max()), 9), bool(np.allclose((x ** 2).sum(1), 1.0))
     (1.0, True)
+    >>> u, v = run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((5000, 1)), [1.0, 0.0],
+    ...                 split=[1, 1])
+    >>> bool(np.allclose(np.column_stack([u, v]), x, rtol=0, atol=1e-15))  # (GEMM rounding)
+    True
     """
     p = np.ascontiguousarray(p, dtype=float)
     x0 = np.asarray(x0, dtype=float)
@@ -304,18 +318,27 @@ def run_scan(plan: ScanPlan, p, x0) -> np.ndarray:
     nt = p.shape[0]
     if nt < 1:
         raise ValueError("p: needs at least one time step, got 0")
-    out = np.empty((nt, plan.output_map.shape[1]))
-    out[0, :m] = x0
-    if plan.extra is not None:
-        E, F = plan.extra
-        out[0, m:] = E @ x0 + F @ p[0]
+    total = plan.output_map.shape[1]
+    widths = [total] if split is None else [int(c) for c in split]
+    if min(widths) < 1 or sum(widths) != total:
+        raise ValueError(f"split: expected positive widths adding up to {total}, got "
+                         f"{list(split or [])}")
+    edges = np.cumsum([0, *widths])
+    first = x0 if plan.extra is None else np.concatenate(
+        [x0, plan.extra[0] @ x0 + plan.extra[1] @ p[0]])
+    outs = [np.empty((nt, c)) for c in widths]
+    for out, (lo, hi) in zip(outs, itertools.pairwise(edges), strict=True):
+        out[0] = first[lo:hi]
     if nt > 1:
-        _scan_chunks(plan, p, plan.modal @ x0, out)
-    return out
+        maps = [np.ascontiguousarray(plan.output_map[:, lo:hi])
+                for lo, hi in itertools.pairwise(edges)]
+        _scan_chunks(plan, p, plan.modal @ x0, list(zip(outs, maps, strict=True)))
+    return outs[0] if split is None else outs
 
 
-def _scan_chunks(plan: ScanPlan, p, c0, out) -> None:
-    """Rows 1 .. nt-1 of ``out``, chunk by chunk, from the modal state ``c0`` at step 0."""
+def _scan_chunks(plan: ScanPlan, p, c0, outputs) -> None:
+    """Rows 1 .. nt-1 of the outputs, chunk by chunk, from the modal state ``c0`` at step 0
+    (``outputs``: pairs of an array and the columns of the output map that fill it)."""
     L, k2 = plan.block, plan.load_map.shape[1]
     nt, n_in = p.shape
     nblk = min(plan.nblk, -(-(nt - 1) // L))
@@ -354,4 +377,5 @@ def _scan_chunks(plan: ScanPlan, p, c0, out) -> None:
         if plan.extra is not None:
             gemm_in[:k, :k2] = modal[:k]
             gemm_in[:k, k2:] = p[s:e]
-        np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
+        for out, output_map in outputs:
+            np.matmul(gemm_in[:k], output_map, out=out[s:e])
