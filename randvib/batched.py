@@ -504,8 +504,8 @@ class BatchedEvaluator:
         maps = real_modal_maps(*mats)
         if maps is None:
             return None
-        Y = self._response(B if B == 1 else self.chunk)(maps)               # (B, p, 2 T nf)
-        var = np.maximum(np.vecdot(Y, Y), 0.0)                              # (B, p)
+        var = np.empty((B, len(plan.outputs)))                              # sums of squares
+        Y = self._response(B if B == 1 else self.chunk)(maps, sums=var)     # (B, p, 2 T nf)
         aw2 = Y[:, self.j_seat] ** 2 @ self.wk2 if self.weighted else np.zeros(B)
         # variances infinite in theory (their grid sums are finite): inf
         orders = (0,) if self.powers is None else _MOMENT_ORDERS

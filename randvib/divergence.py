@@ -23,6 +23,7 @@ Both are reported as :class:`~randvib.spectra.Divergence` entries, which make th
 
 from __future__ import annotations
 
+import math
 from typing import cast
 
 import numpy as np
@@ -46,29 +47,19 @@ def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarra
     first and last ``_ENDS`` points of a ``_POINTS``-point log grid (the slope is read off
     the means of these two ends; the points between them were never used)."""
     fn = fn[np.isfinite(fn) & (fn > 0)]
-    xs = np.array([w[1] for w in wheel_positions])
-    ys = np.array([w[2] for w in wheel_positions])
-    scale = max(float(np.ptp(xs)), float(np.ptp(ys)), 0.1)
+    xs = [float(w[1]) for w in wheel_positions]
+    ys = [float(w[2]) for w in wheel_positions]
+    scale = max(max(xs) - min(xs), max(ys) - min(ys), 0.1)
     f_lo = 0.01 * min(float(fn.min()) if fn.size else 1.0, speed / scale)
     f_hi = 20.0 * (float(fn.max()) if fn.size else 1.0)
     # snapped outwards to quarter decades: only further into the asymptotic regime, and
     # designs of a sweep share a few grids (their excitations are cached by value)
-    f_lo = 10.0 ** (np.floor(4.0 * np.log10(f_lo)) / 4.0)
-    f_hi = 10.0 ** (np.ceil(4.0 * np.log10(f_hi)) / 4.0)
+    f_lo = 10.0 ** (math.floor(4.0 * math.log10(f_lo)) / 4.0)
+    f_hi = 10.0 ** (math.ceil(4.0 * math.log10(f_hi)) / 4.0)
     # (a decade each: exp of a linear grid is geomspace without its per-call overhead)
     decade = np.linspace(-np.log(10.0), 0.0, _POINTS)
     decade = np.concatenate([decade[:_ENDS], decade[-_ENDS:]])
     return np.exp(np.log(f_lo) + decade), np.exp(np.log(10.0 * f_hi) + decade)
-
-
-def _band_slope(f: np.ndarray, G: np.ndarray) -> np.ndarray:
-    """Log-log slope between the means of the first and last half of a band's points
-    (..., nf): the two ends of a far band (:func:`_far_grids`)."""
-    k = max(len(f) // 2, 1)
-    lo, hi = G[..., :k].sum(axis=-1), G[..., -k:].sum(axis=-1)        # (means: k cancels)
-    logf = np.log(f)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.log(hi / lo) / ((logf[-k:].sum() - logf[:k].sum()) / k)
 
 
 def _order(measured: np.ndarray) -> np.ndarray:
@@ -139,25 +130,34 @@ def _far_responses(maps, f: np.ndarray, L: np.ndarray):
     """The far PSDs ``sum_t |(H L)_{pt}|²`` of the road and those of independent wheel
     inputs of the same level (``sum_j |H_pj|² G_road``), each (B, p, nf), from the FRF ``H``
     (B, p, N, nf) of the real modal form (module :mod:`randvib.vehicle.realmodal`) on the
-    few far frequencies: ``z = (Q0 + s Q1 + s² Q2) / det_k(s)``, ``H = C_eff z + D0 + s D1``."""
+    few far frequencies: ``z = (Q0 + s Q1 + s² Q2) / det_k(s)``, ``H = C_eff z + D0 + s D1``.
+
+    ``H`` is one real-times-complex product over the basis ``s^i / det_k(s)`` (i = 0, 1, 2
+    for every block k) and ``1, s``, whose coefficients are the residues
+    ``(C_eff Q_i)_k`` per block and ``D0, D1``."""
     N, _, nf = L.shape
     G_road = np.einsum("jtf,jtf->f", L.real, L.real) + np.einsum("jtf,jtf->f", L.imag, L.imag)
     G_road /= N
     B, m, _ = maps.Q.shape
+    n, G = m // 2, maps.G
+    p = G.shape[1]
     w = 2.0 * np.pi * f
-    w2 = w * w
-    Q = maps.Q.reshape(B, m, 3, N)[..., None]                              # (B, m, 3, N, 1)
-    inv = 1.0 / (maps.c0[..., None] + w * (1j * maps.c1[..., None] + 1j * 1j * w))
-    # (real and imaginary parts apart: real arithmetic on real coefficients)
-    z = np.empty((B, m, N, nf), complex)
-    np.subtract(Q[:, :, 0], w2 * Q[:, :, 2], out=z.real)                   # Q0 - w² Q2
-    np.multiply(Q[:, :, 1], w, out=z.imag)                                 # w Q1
-    z *= np.repeat(inv, 2, axis=1)[:, :, None]
-    G = maps.G
+    q = 3 * n + 2                                        # basis functions
+    R = np.empty((B, p, N, q))                           # their real coefficients
+    C_blocks = G[:, :, :m].reshape(B, p, n, 2).transpose(0, 2, 1, 3)      # (B, n, p, 2)
+    residues = (C_blocks @ maps.Q.reshape(B, n, 2, 3 * N)).reshape(B, n, p, 3, N)
+    R[..., :3 * n].reshape(B, p, N, 3, n)[...] = residues.transpose(0, 2, 4, 3, 1)
+    R[..., 3 * n] = G[:, :, m:m + N]
+    R[..., 3 * n + 1] = G[:, :, m + N:]
+    basis = np.empty((B, q, nf), complex)
+    poles = basis[:, :3 * n].reshape(B, 3, n, nf)
+    np.reciprocal(maps.c0[..., None] + w * (1j * maps.c1[..., None] - w), out=poles[:, 0])
+    np.multiply(poles[:, 0], 1j * w, out=poles[:, 1])
+    np.multiply(poles[:, 0], -(w * w), out=poles[:, 2])
+    basis[:, 3 * n] = 1.0
+    basis[:, 3 * n + 1] = 1j * w
     # real coefficients times complex columns: one real product on the float view
-    H = (G[:, :, :m] @ z.reshape(B, m, N * nf).view(float)).view(complex).reshape(B, -1, N, nf)
-    H.real += G[:, :, m:m + N, None]                                       # (B, p, N, nf)
-    H.imag += w * G[:, :, m + N:, None]
+    H = (R.reshape(B, p * N, q) @ basis.view(float)).view(complex).reshape(B, p, N, nf)
     Y = H[:, :, 0, None] * L[0]
     for j in range(1, N):                                                  # (few wheels)
         Y += H[:, :, j, None] * L[j]                                       # (B, p, T, nf)
@@ -220,29 +220,34 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     B, p = maps.G.shape[:2]
     s_low, s_high = road.tail_slopes()
     fn = np.sqrt(np.abs(maps.c0)).ravel() / (2.0 * np.pi)
-    f_low, f_high = _far_grids(fn, speed, wheel_positions)
     out = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
     orders = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
-    ends = [(where, slope, f) for where, slope, f in (("low", s_low, f_low),
-                                                      ("high", s_high, f_high))
-            if slope is not None and np.isfinite(slope)]
+    ends = [(where, slope, f) for where, slope, f in zip(
+        ("low", "high"), (s_low, s_high), _far_grids(fn, speed, wheel_positions), strict=True)
+        if slope is not None and np.isfinite(slope)]
     if not ends:
         return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
     f_all = np.concatenate([f for _, _, f in ends])
     L = cast(np.ndarray, excitation(road, f_all, speed, wheel_positions,
                                     coherence=coherence).factor)
-    G_road_all, G_y_all, reference_all = _far_responses(maps, f_all, L)
-    for k, (where, slope, f) in enumerate(ends):
-        band = slice(k * f.size, (k + 1) * f.size)
-        G_road = G_road_all[band]
-        if not np.all(G_road > 0):
-            continue
-        G_y, reference = G_y_all[..., band], reference_all[..., band]
-        vanishes = G_y.mean(axis=-1) <= _ZERO * reference.mean(axis=-1)
-        k_order = _order(_band_slope(f, G_y) - _band_slope(f, G_road))
-        exponent = 2.0 * k_order + slope
-        out[where] = np.where(vanishes, np.nan, exponent)
-        orders[where] = np.where(vanishes, np.nan, k_order)
+    G_road, G_y, reference = _far_responses(maps, f_all, L)
+    # every band at once: (..., band, end, point), the ends the first and last _ENDS points
+    nb, k = len(ends), _ENDS
+    y = G_y.reshape(B, p, nb, 2, k).sum(axis=-1)
+    road_sums = G_road.reshape(nb, 2, k).sum(axis=-1)
+    log_f = np.log(f_all).reshape(nb, 2, k).sum(axis=-1)
+    span = (log_f[:, 1] - log_f[:, 0]) / k            # mean log f of the top end less the bottom's
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # log-log slopes between the ends' means (k cancels), the road's taken off
+        k_order = _order((np.log(y[..., 1] / y[..., 0])
+                          - np.log(road_sums[:, 1] / road_sums[:, 0])) / span)
+    vanishes = y.sum(axis=-1) <= _ZERO * reference.reshape(B, p, nb, 2 * k).sum(axis=-1)
+    k_order = np.where(vanishes, np.nan, k_order)
+    excited = np.all(G_road.reshape(nb, 2 * k) > 0, axis=-1)
+    for i, (where, slope, _) in enumerate(ends):
+        if excited[i]:
+            orders[where] = k_order[..., i]
+            out[where] = 2.0 * k_order[..., i] + slope
     return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
 
 

@@ -208,6 +208,14 @@ class ResponseEvaluator:
     ...     Y = evaluate(maps).view(complex).ravel().copy()  # (its work array goes back)
     >>> Y.real.round(12).tolist(), Y.imag.round(12).tolist()  # 4/(4 - w² + 0.2 i w)
     ([1.0, 0.0], [0.0, -10.0])
+
+    The sum of squares of each output's row, made while it is in the cache: 1 + 10²:
+
+    >>> sums = np.empty((1, 1))
+    >>> with ResponseEvaluator(w, np.ones((1, 1, 2), complex), 1, 1) as evaluate:
+    ...     _ = evaluate(maps, sums=sums)
+    >>> sums.round(9).tolist()
+    [[101.0]]
     """
 
     def __init__(self, w, L, n_blocks: int, n_outputs: int, batch: int = 1):
@@ -246,11 +254,15 @@ class ResponseEvaluator:
         self.Z = self.L3 = self.inv = self.Y = None
 
     @limited
-    def __call__(self, maps: RealModalMaps, out: np.ndarray | None = None) -> np.ndarray:
+    def __call__(self, maps: RealModalMaps, out: np.ndarray | None = None,
+                 sums: np.ndarray | None = None) -> np.ndarray:
         """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf).
 
         Written to ``out`` if given (float, (>= B, p, 2 T nf)), else to a work array that
-        the next call overwrites and :meth:`close` gives back."""
+        the next call overwrites and :meth:`close` gives back. With ``sums`` (float,
+        (>= B, p)) each row's sum of squares ``sum |Y_p|²`` is written there too, while the
+        design's rows are still in the cache (the variances, when ``L`` carries the grid's
+        quadrature weights)."""
         B = maps.Q.shape[0]
         _, T, nf = self.shape
         m, n = self.m, self.m // 2
@@ -272,4 +284,6 @@ class ResponseEvaluator:
             np.reciprocal(inv, out=inv)
             z *= inv[:, None, None, :]
             np.matmul(maps.G[b], Z[:self.rows], out=out[b])
+            if sums is not None:
+                np.vecdot(out[b], out[b], out=sums[b])
         return out[:B]
