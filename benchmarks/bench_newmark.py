@@ -1,5 +1,9 @@
 """Newmark-beta integration of the 7-DOF full car against a Numba-compiled textbook loop
-and ``scipy.signal.dlsim`` with the recurrence precomputed."""
+and ``scipy.signal.dlsim`` with the recurrence precomputed.
+
+randvib is timed as installed with its ``fast`` extra (the default ``method="auto"`` then
+runs the modal scan's recursion compiled by Numba) and with numpy only
+(``method="filter"``, what an installation without Numba runs)."""
 
 from __future__ import annotations
 
@@ -8,6 +12,7 @@ from baselines import newmark as nb
 from timing import best, best_interleaved
 
 import randvib as rv
+from randvib.timedomain import compiled
 
 DT = 1e-3
 
@@ -28,14 +33,20 @@ def _agree(name, ours, theirs) -> float:
     return err
 
 
+def _uva(res) -> tuple:
+    return res.u, res.v, res.a
+
+
 def run(steps: int, dlsim_steps: int, repeat: int) -> dict:
     car = rv.vehicles.full_car()
     M, C, K = car.M, car.C, car.K
     p = load(car, steps)
-    res = rv.timedomain.newmark(M, C, K, p, DT)
+    res = rv.timedomain.newmark(M, C, K, p, DT)            # (compiles randvib's kernel)
     nb.numba_newmark(M, C, K, p[:16], DT)                  # compile outside the timing
     agreement = {"numba": _agree("numba", (res.u, res.v, res.a),
-                                 nb.numba_newmark(M, C, K, p, DT))}
+                                 nb.numba_newmark(M, C, K, p, DT)),
+                 "numpy_only": _agree("numpy only", (res.u, res.v, res.a), _uva(
+                     rv.timedomain.newmark(M, C, K, p, DT, method="filter")))}
     system = nb.dlsim_system(M, C, K, DT)
     pd = p[:dlsim_steps]
     agreement["dlsim"] = _agree("dlsim", (res.u[:dlsim_steps], res.v[:dlsim_steps],
@@ -44,10 +55,13 @@ def run(steps: int, dlsim_steps: int, repeat: int) -> dict:
         "randvib": lambda: rv.timedomain.newmark(M, C, K, p, DT),
         "randvib_no_accelerations": lambda: rv.timedomain.newmark(M, C, K, p, DT,
                                                                   accelerations=False),
+        "randvib_numpy_only": lambda: rv.timedomain.newmark(M, C, K, p, DT, method="filter"),
         "numba": lambda: nb.numba_newmark(M, C, K, p, DT)}, repeat)
     t["dlsim_extrapolated"] = best(lambda: nb.dlsim_newmark(system, M, pd), 1) * steps \
         / dlsim_steps
     return {"steps": steps, "dt": DT, "seconds": t, "agreement_rtol": agreement,
+            "compiled_kernel": compiled.available(),
             "newmark_vs_numba": t["numba"] / t["randvib"],
+            "newmark_vs_numba_numpy_only": t["numba"] / t["randvib_numpy_only"],
             "newmark_vs_numba_no_accelerations": t["numba"] / t["randvib_no_accelerations"],
             "newmark_vs_dlsim": t["dlsim_extrapolated"] / t["randvib"]}

@@ -78,6 +78,8 @@ def _flat(r: dict, loaded: bool, load: dict, blas: dict, quick: bool) -> dict:
         "sweep_designs": s["designs"],
         "newmark_vs_numba": n["newmark_vs_numba"],
         "newmark_vs_numba_no_accelerations": n["newmark_vs_numba_no_accelerations"],
+        "newmark_vs_numba_numpy_only": n["newmark_vs_numba_numpy_only"],
+        "newmark_compiled_kernel": n["compiled_kernel"],
         "newmark_vs_dlsim": n["newmark_vs_dlsim"],
         "newmark_steps": n["steps"],
         "import_ratio": st["import_ratio"],

@@ -25,7 +25,9 @@ that takes the first of these whose precision holds for the matrices:
    ``A = V diag(lam) V^-1``, blocks of steps as scaled cumulative sums, the loads in and
    ``[u, v, a]`` out as one real GEMM each; taken when the eigenvalues decay slowly enough
    over a block, ``|lam| <= 1``, ``V`` is well conditioned (not for defective modes) and
-   ``dt`` is not far below the slowest period;
+   ``dt`` is not far below the slowest period. With Numba installed (the ``fast`` extra)
+   the modal recursion itself runs as one compiled loop
+   (:mod:`randvib.timedomain.compiled`) instead of the blocked cumulative sums;
 2. blocks of steps (:mod:`randvib.timedomain.blocked`, up to :data:`MAX_DOF` DOFs): within a
    block the states are exact superpositions of the block's loads and its starting state,
    so all blocks at once are three real GEMMs, and the starting states follow a recurrence
@@ -59,6 +61,8 @@ from .._threads import hot_path
 from .._validate import check_finite_array, check_positive, check_square_symmetric, choice
 from ..warnings import NumericalStabilityWarning, warn
 from .blocked import MAX_DOF, block_plan, run_blocked
+from .compiled import INSTALL_HINT
+from .compiled import available as compiled_available
 from .scan import run_scan, scan_plan
 from .sections import modal_sections, run_sections
 
@@ -480,9 +484,10 @@ def _loop(rec: Recurrence, p: np.ndarray, x0: np.ndarray) -> np.ndarray:
     return x
 
 
-def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
+def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool, compiled: bool = False):
     """``u``, ``v`` (nt, n) and the accelerations (or None) by the first exact fast path:
-    the modal scan, blocks of steps (small models), modal sections, the loop."""
+    the modal scan (its recursion compiled if asked), blocks of steps (small models), modal
+    sections, the loop."""
     n = K.shape[0]
     # a = Minv (p - K u - C v): rows of the same products when asked
     extra = (-rec.Minv @ np.hstack([K, C]), rec.Minv) if accelerations else None
@@ -495,7 +500,8 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool):
         eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
         plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
     if plan is not None:                          # u, v (and a): an array each
-        parts = run_scan(plan, p, x0, split=[n] * (3 if accelerations else 2))
+        parts = run_scan(plan, p, x0, split=[n] * (3 if accelerations else 2),
+                         compiled=compiled)
         return parts[0], parts[1], (parts[2] if accelerations else None)
     if n <= MAX_DOF:
         if extra is None:
@@ -550,13 +556,15 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     u0, v0 : array_like (n,), optional
         Initial displacement and velocity (default zero); the initial acceleration follows
         from equilibrium.
-    method : {"auto", "filter", "reference"}
-        ``"filter"`` (also the default ``"auto"``): a fast path whose precision holds for
-        these matrices — the modal blocked scan (:mod:`.scan`) when the eigenvalues allow
-        it and the record has at least :data:`SCAN_MIN_STEPS` steps (or the model more
-        than 24 DOFs), else blocks of steps as GEMMs (up to 24 DOFs), else real modal
-        sections through ``scipy.signal.lfilter``, else the loop; ``"reference"``: the
-        plain step-by-step loop.
+    method : {"auto", "filter", "compiled", "reference"}
+        ``"filter"``: a fast path whose precision holds for these matrices — the modal
+        blocked scan (:mod:`.scan`) when the eigenvalues allow it and the record has at
+        least :data:`SCAN_MIN_STEPS` steps (or the model more than 24 DOFs), else blocks of
+        steps as GEMMs (up to 24 DOFs), else real modal sections through
+        ``scipy.signal.lfilter``, else the loop; ``"compiled"``: the same, with the modal
+        scan's recursion compiled by Numba (:mod:`.compiled`; ImportError without Numba);
+        ``"auto"`` (default): ``"compiled"`` when Numba is installed, else ``"filter"``;
+        ``"reference"``: the plain step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
         about a third of the time.
@@ -590,18 +598,23 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         raise ValueError(f"load: expected shape (nt, {n}), got {p.shape}")
     if p.shape[0] < 1:
         raise ValueError("load: needs at least one time step")
-    method = choice("method", method, ("auto", "filter", "reference"),
+    method = choice("method", method, ("auto", "filter", "compiled", "reference"),
                     renamed_from={"loop": "reference"})
+    if method == "compiled" and not compiled_available():
+        raise ImportError(f"method: 'compiled': {INSTALL_HINT}")
     u0 = np.zeros(n) if u0 is None else check_finite_array("u0", u0).reshape(n)
     v0 = np.zeros(n) if v0 is None else check_finite_array("v0", v0).reshape(n)
     _check_stability(Mm, Km, constants)
     rec = newmark_recurrence(Mm, Cm, Km, constants.dt, constants.beta, constants.gamma)
     x0 = np.concatenate([u0, v0])
     with hot_path():
-        if method in ("auto", "filter"):
-            u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations)
+        if method != "reference":
+            compiled = method == "compiled" or (method == "auto" and compiled_available())
+            u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations, compiled)
         else:
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]
             a = (p - v @ Cm.T - u @ Km.T) @ rec.Minv.T if accelerations else None
-    return NewmarkResult(np.arange(p.shape[0]) * constants.dt, u, v, a)
+    t = np.arange(p.shape[0], dtype=float)       # (i dt, without an integer temporary)
+    t *= constants.dt
+    return NewmarkResult(t, u, v, a)

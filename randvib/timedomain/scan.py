@@ -35,6 +35,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import recursion_kernel
+
 __all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "scan_plan"]
 
 #: Largest growth ``|lam|^-L`` of the scaled inputs inside a block.
@@ -221,10 +223,11 @@ def scan_plan(A, B1, B0, extra=None, *, chunk: int = _CHUNK,
     output_map[1:2 * lam.size:2] = -Vt.imag
     if extra is not None:
         output_map[2 * lam.size:, A.shape[0]:] = F.T
-    j = np.arange(1, L + 1)[:, None]
-    return ScanPlan(L, nblk, Gk, load_map, same, output_map, lam[None, :] ** -j,
-                    lam[None, :] ** j, _carry_matrix(lam ** L, nblk),
-                    None if extra is None else (E, F))
+    # lam^(j+1), j = 0 .. L-1, by running products (a tenth of the cost of complex powers;
+    # relative rounding below L eps)
+    up = np.cumprod(np.broadcast_to(lam, (L, lam.size)), axis=0)
+    return ScanPlan(L, nblk, Gk, load_map, same, output_map, 1.0 / up, up,
+                    _carry_matrix(up[-1], nblk), None if extra is None else (E, F))
 
 
 def _check_shapes(A, B1, B0, extra) -> None:
@@ -257,8 +260,8 @@ def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
     return mat
 
 
-def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None
-             ) -> np.ndarray | list[np.ndarray]:
+def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
+             compiled: bool = False) -> np.ndarray | list[np.ndarray]:
     """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
     (nt, n_in) from ``x0`` (m,).
 
@@ -275,6 +278,10 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None
         returned as its own C-contiguous array (e.g. ``[n, n, n]`` for Newmark's ``u``,
         ``v``, ``a``): written there directly, no copy, and every array small enough to
         be reused by the allocator where one wide array would be fresh pages each call.
+    compiled : bool, default False
+        Run the modal coordinates through the Numba-compiled recursion
+        (:mod:`randvib.timedomain.compiled`) instead of the blocked scan in numpy (same
+        results to rounding; needs Numba).
 
     Loads are not checked for NaN or inf here (a NaN propagates);
     :func:`randvib.timedomain.newmark` checks them before calling.
@@ -290,6 +297,8 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None
     ValueError
         If ``p`` has no step, the shapes of ``p`` or ``x0`` do not fit the plan, or the
         widths of ``split`` are not positive or do not add up to the outputs.
+    ImportError
+        With ``compiled=True`` if Numba is not installed.
 
     Examples
     --------
@@ -332,13 +341,15 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None
     if nt > 1:
         maps = [np.ascontiguousarray(plan.output_map[:, lo:hi])
                 for lo, hi in itertools.pairwise(edges)]
-        _scan_chunks(plan, p, plan.modal @ x0, list(zip(outs, maps, strict=True)))
+        _scan_chunks(plan, p, plan.modal @ x0, list(zip(outs, maps, strict=True)),
+                     recursion_kernel() if compiled else None)
     return outs[0] if split is None else outs
 
 
-def _scan_chunks(plan: ScanPlan, p, c0, outputs) -> None:
+def _scan_chunks(plan: ScanPlan, p, c0, outputs, kernel=None) -> None:
     """Rows 1 .. nt-1 of the outputs, chunk by chunk, from the modal state ``c0`` at step 0
-    (``outputs``: pairs of an array and the columns of the output map that fill it)."""
+    (``outputs``: pairs of an array and the columns of the output map that fill it;
+    ``kernel``: the compiled modal recursion, else the blocked scan in numpy)."""
     L, k2 = plan.block, plan.load_map.shape[1]
     nt, n_in = p.shape
     nblk = min(plan.nblk, -(-(nt - 1) // L))
@@ -347,11 +358,15 @@ def _scan_chunks(plan: ScanPlan, p, c0, outputs) -> None:
     flat = modal.reshape(nblk, L, k2)
     w = modal.view(complex).reshape(nblk, L, k2 // 2)
     # the output GEMM's input [w | p]: w itself without extra outputs, else a copy beside p
+    # (the compiled recursion writes w there directly)
     gemm_in = modal if plan.extra is None else np.zeros((steps, plan.output_map.shape[0]))
     loads = np.zeros((steps, plan.load_map.shape[0]))
     drive = np.zeros((k2 // 2, nblk + 1, 1), complex)  # per mode [c_0, e_0 .. e_nb-1]
     drive[:, 0, 0] = c0
     ones = np.ones((1, L))
+    if kernel is not None:
+        state, lam = np.array(c0, dtype=complex), np.ascontiguousarray(plan.up[0])  # lam^1
+        modes_in, modes_out = modal.view(complex), gemm_in[:, :k2].view(complex)
     for s in range(1, nt, steps):
         e = min(s + steps, nt)
         k = e - s
@@ -362,6 +377,14 @@ def _scan_chunks(plan: ScanPlan, p, c0, outputs) -> None:
         else:
             loads[:k, :n_in] = p[s:e]
             loads[:k, n_in:] = p[s - 1:e - 1]
+        if kernel is not None:      # the recursion as one compiled loop, w written beside p
+            np.matmul(loads[:k], plan.load_map, out=modal[:k])
+            kernel(modes_in[:k], modes_out[:k], lam, state)
+            if plan.extra is not None:
+                gemm_in[:k, k2:] = p[s:e]
+            for out, output_map in outputs:
+                np.matmul(gemm_in[:k], output_map, out=out[s:e])
+            continue
         if k < rows:
             loads[k:rows] = 0.0
         np.matmul(loads[:rows], plan.load_map, out=modal[:rows])
