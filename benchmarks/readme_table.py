@@ -36,10 +36,13 @@ ROWS = [
      ">= 3", "{:.2f}x"),
     ("sweep_bytes_per_design", "memory kept per design by a sweep result", "", "<= 100",
      "{:,.0f} B"),
-    ("newmark_vs_numba", "Newmark-β, 7-DOF car, u, v and a", "Numba-compiled textbook "
-     "Newmark (Chopra Table 5.4.2)", ">= 1.5", "{:.2f}x"),
+    ("newmark_vs_numba", "Newmark-β, 7-DOF car, u, v and a (randvib with its `fast` "
+     "extra: compiled modal recursion)", "Numba-compiled textbook Newmark (Chopra Table "
+     "5.4.2)", ">= 1.5", "{:.2f}x"),
     ("newmark_vs_numba_no_accelerations", "the same, u and v only", "the same Numba loop "
      "(which computes a anyway)", "", "{:.2f}x"),
+    ("newmark_vs_numba_numpy_only", "the same, u, v and a, numpy only (`method=\"filter\"`, "
+     "as without Numba)", "the same Numba loop", "", "{:.2f}x"),
     ("newmark_vs_dlsim", "the same, u, v and a", "`scipy.signal.dlsim`, recurrence "
      "precomputed", "", "{:.1f}x"),
     ("import_ratio", "`import randvib`, fresh interpreter", "`import numpy, scipy.linalg, "
@@ -61,18 +64,21 @@ HOW = [
     "are evaluated in chunks of designs along a leading axis; the response products run "
     "design after design in one cache-resident work array of one design.",
     "* **Divergence check** (`randvib/divergence.py`): which variances are infinite is read "
-    "off the modal form's FRF on 34 far frequencies, evaluated directly (no work arrays), "
-    "on far grids snapped to quarter decades so that a sweep's designs share their cached "
-    "excitations (against the main evaluator: rtol 1e-9 above the dynamics, 1e-6 below "
-    "them, where the modal residues cancel in every form).",
-    "* **Newmark** (`randvib/timedomain/scan.py`): a modal blocked scan. In modal "
-    "coordinates the recurrence is one complex first-order recurrence per mode; within "
-    "blocks of up to 256 steps it is a scaled cumulative sum, the block starts a small "
-    "Toeplitz product per chunk of 2,048 steps, the loads in and `[u, v, a]` out one real "
-    "GEMM each. Taken when the eigenvalues allow it (growth over a block <= 1e4, "
-    "|lambda| <= 1, eigenvectors conditioned below 1e5); otherwise blocks of 8 steps as "
-    "GEMMs (`blocked.py`, exact for defective modes), real modal sections (`sections.py`) "
-    "or the loop. `accelerations=False` skips the accelerations.",
+    "off the modal form's FRF on 20 far frequencies (5 at each end of a decade below and "
+    "of one above the dynamics: the points the slope is read from), as one real product "
+    "over the basis `s^i / det_k(s)`, on far grids snapped to quarter decades so that a "
+    "sweep's designs share their cached excitations (against the main evaluator: rtol 1e-9 "
+    "above the dynamics, 1e-6 below them, where the modal residues cancel in every form).",
+    "* **Newmark** (`randvib/timedomain/scan.py`): a modal scan. In modal coordinates the "
+    "recurrence is one complex first-order recurrence per mode; the loads go in and "
+    "`u`, `v`, `a` come out as one real GEMM each per chunk of 2,048 steps. With Numba "
+    "installed (`pip install \"randvib[fast]\"`, `randvib/timedomain/compiled.py`) the "
+    "recurrence is one compiled loop; without it, blocks of up to 256 steps are scaled "
+    "cumulative sums and the block starts a small Toeplitz product per chunk. Taken when "
+    "the eigenvalues allow it (growth over a block <= 1e4, |lambda| <= 1, eigenvectors "
+    "conditioned below 1e5); otherwise blocks of 8 steps as GEMMs (`blocked.py`, exact for "
+    "defective modes), real modal sections (`sections.py`) or the loop. "
+    "`accelerations=False` skips the accelerations.",
     "* **BLAS threads**: small-matrix hot paths run with one BLAS thread (threadpoolctl); "
     "`rv.set_hot_path_threads(None)` or `RANDVIB_HOT_PATH_THREADS=none` leaves the BLAS "
     "alone.",

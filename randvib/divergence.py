@@ -38,14 +38,19 @@ __all__ = ["EndBehaviour", "check_input_coverage", "divergent_outputs", "end_beh
 
 _EXCITED = 1e-12        # relative size below which a residue cancels
 _ZERO = 1e-14           # far PSD below this share of the uncancelled one: it vanishes
+#: ... or below this multiple of the rounding floor of its modal sum, (eps sum |terms|)²:
+#: an output that is zero in theory (a roll on a single-profile road) can be a sum of
+#: terms that cancel far below the dynamics, leaving rounding noise (measured on the library
+#: vehicles: such noise at <= 0.12 times the floor, genuine outputs at >= 1.7e4 times it)
+_NOISE = 1e2 * np.finfo(float).eps ** 2
 _POINTS = 17            # a far band (a decade) is a 17-point log grid ...
 _ENDS = _POINTS // 3    # ... of which only the first and last 5 are evaluated
 
 
 def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarray, np.ndarray]:
-    """The far bands [Hz]: a decade below ``f_lo`` and a decade above ``f_hi``, each the
-    first and last ``_ENDS`` points of a ``_POINTS``-point log grid (the slope is read off
-    the means of these two ends; the points between them were never used)."""
+    """The far bands [Hz], (10,) each: a decade below ``f_lo`` and a decade above ``f_hi``,
+    each the first and last ``_ENDS`` points of a ``_POINTS``-point log grid (the slope is
+    read off the means of these two ends; the points between them are not evaluated)."""
     fn = fn[np.isfinite(fn) & (fn > 0)]
     xs = [float(w[1]) for w in wheel_positions]
     ys = [float(w[2]) for w in wheel_positions]
@@ -127,14 +132,21 @@ class EndBehaviour:
 
 
 def _far_responses(maps, f: np.ndarray, L: np.ndarray):
-    """The far PSDs ``sum_t |(H L)_{pt}|²`` of the road and those of independent wheel
-    inputs of the same level (``sum_j |H_pj|² G_road``), each (B, p, nf), from the FRF ``H``
-    (B, p, N, nf) of the real modal form (module :mod:`randvib.vehicle.realmodal`) on the
-    few far frequencies: ``z = (Q0 + s Q1 + s² Q2) / det_k(s)``, ``H = C_eff z + D0 + s D1``.
+    """``(G_road, G_y, reference, floor)`` on the few far frequencies ``f`` [Hz]:
 
-    ``H`` is one real-times-complex product over the basis ``s^i / det_k(s)`` (i = 0, 1, 2
-    for every block k) and ``1, s``, whose coefficients are the residues
-    ``(C_eff Q_i)_k`` per block and ``D0, D1``."""
+    * ``G_road`` (nf,): the road PSD per wheel, ``sum_jt |L_jt|² / N`` [m²/Hz];
+    * ``G_y`` (B, p, nf): the far PSDs ``sum_t |(H L)_pt|²`` [unit²/Hz];
+    * ``reference`` (B, p, nf): those of independent wheel inputs of the same level,
+      ``sum_j |H_pj|² G_road`` [unit²/Hz];
+    * ``floor`` (B, p, nf): ``sum_t (sum_j M_pj |L_jt|)²`` with ``M_pj`` the sum of the
+      magnitudes of the terms that make ``H_pj`` [unit²/Hz]: ``eps² floor`` is the
+      rounding floor of ``G_y``.
+
+    ``H`` (B, p, N, nf) is the FRF of the real modal form (module
+    :mod:`randvib.vehicle.realmodal`), ``z = (Q0 + s Q1 + s² Q2) / det_k(s)``,
+    ``H = C_eff z + D0 + s D1``: one real-times-complex product over the basis
+    ``s^i / det_k(s)`` (i = 0, 1, 2 for every block k) and ``1, s``, whose coefficients are
+    the residues ``(C_eff Q_i)_k`` per block and ``D0, D1``."""
     N, _, nf = L.shape
     G_road = np.einsum("jtf,jtf->f", L.real, L.real) + np.einsum("jtf,jtf->f", L.imag, L.imag)
     G_road /= N
@@ -164,7 +176,14 @@ def _far_responses(maps, f: np.ndarray, L: np.ndarray):
     G_y = (Y.real ** 2 + Y.imag ** 2).sum(axis=2)
     reference = (H.real ** 2 + H.imag ** 2).sum(axis=2)
     reference *= G_road
-    return G_road, G_y, reference
+    # the same sums over the magnitudes of their terms: the scale of their rounding
+    M = (np.abs(R).reshape(B, p * N, q) @ np.abs(basis)).reshape(B, p, N, nf)
+    L_abs = np.abs(L)
+    Y_abs = M[:, :, 0, None] * L_abs[0]
+    for j in range(1, N):
+        Y_abs += M[:, :, j, None] * L_abs[j]
+    floor = (Y_abs * Y_abs).sum(axis=2)
+    return G_road, G_y, reference, floor
 
 
 def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBehaviour:
@@ -172,9 +191,11 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     forms ``maps`` (:class:`~randvib.vehicle.realmodal.RealModalMaps`).
 
     An output whose far PSD is below ``1e-14`` of what its wheels would give with
-    independent inputs cancels to round-off there (e.g. a roll on a single-profile road): it
-    vanishes, it has no trend. Both far bands are evaluated in one excitation and one
-    modal evaluation.
+    independent inputs cancels to round-off there (e.g. a roll on a single-profile road), and
+    so does one within 100 ``eps²`` of the rounding floor of its modal sum (the same roll
+    far below the dynamics, at a walking speed, where each wheel's FRF is itself a sum of
+    cancelling terms): it vanishes, it has no trend. Both far bands are evaluated in one
+    excitation and one modal evaluation.
 
     Parameters
     ----------
@@ -230,7 +251,7 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     f_all = np.concatenate([f for _, _, f in ends])
     L = cast(np.ndarray, excitation(road, f_all, speed, wheel_positions,
                                     coherence=coherence).factor)
-    G_road, G_y, reference = _far_responses(maps, f_all, L)
+    G_road, G_y, reference, floor = _far_responses(maps, f_all, L)
     # every band at once: (..., band, end, point), the ends the first and last _ENDS points
     nb, k = len(ends), _ENDS
     y = G_y.reshape(B, p, nb, 2, k).sum(axis=-1)
@@ -241,7 +262,9 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
         # log-log slopes between the ends' means (k cancels), the road's taken off
         k_order = _order((np.log(y[..., 1] / y[..., 0])
                           - np.log(road_sums[:, 1] / road_sums[:, 0])) / span)
-    vanishes = y.sum(axis=-1) <= _ZERO * reference.reshape(B, p, nb, 2 * k).sum(axis=-1)
+    y_band = y.sum(axis=-1)
+    vanishes = (y_band <= _ZERO * reference.reshape(B, p, nb, 2 * k).sum(axis=-1)) \
+        | (y_band <= _NOISE * floor.reshape(B, p, nb, 2 * k).sum(axis=-1))
     k_order = np.where(vanishes, np.nan, k_order)
     excited = np.all(G_road.reshape(nb, 2 * k) > 0, axis=-1)
     for i, (where, slope, _) in enumerate(ends):

@@ -256,12 +256,73 @@ def test_far_responses_equal_the_reference_paths(model, coherence):
         G_road = np.sum(np.abs(L) ** 2, axis=(0, 1)) / L.shape[0]
         solve = (np.sum(np.abs(np.einsum("fpj,jtf->ptf", H, L)) ** 2, axis=1),
                  np.sum(np.abs(H) ** 2, axis=2).T * G_road)
-        got_road, *got = _far_responses(maps, f, L)
+        got_road, *got, floor = _far_responses(maps, f, L)
         np.testing.assert_allclose(got_road, G_road, rtol=1e-12)
+        # the rounding floor bounds the PSD (|H_pj| <= the sum of its terms' magnitudes)
+        assert np.all(floor[0] >= got[0][0] * (1 - 1e-12))
         for want, rtol in ((_far_by_evaluator(maps, f, L), 1e-9), (solve, 1e-7)):
             floor = 1e-12 * np.maximum(*(w.max(axis=1, keepdims=True) for w in want))
             for g, w in zip(got, want, strict=True):
                 _assert_close(g[0], w, 1e-6 if low else rtol, floor)
+
+
+def test_far_responses_of_a_batch_are_those_of_each_design_alone():
+    """Three different designs stacked on the leading axis give, row by row, what each
+    gives alone (rtol 1e-12): no design's residues or poles end up in another's row."""
+    from randvib.divergence import _far_grids, _far_responses
+
+    cars = [rv.vehicles.quarter_car(cs=cs, ct=ct) for cs, ct in ((1e3, 0.0), (5e3, 2e3),
+                                                                  (2e4, 8e3))]
+    labels = ["body.accel", "stroke.W", "tire.W.force"]
+    single = [car.real_modal_form(labels) for car in cars]
+    stacked = type(single[0])(*(np.concatenate([getattr(m, k) for m in single])
+                                for k in ("Q", "c0", "c1", "G")))
+    fn = np.sqrt(np.abs(stacked.c0)).ravel() / (2 * np.pi)
+    f = np.concatenate(_far_grids(fn, 20.0, cars[0].wheel_positions))
+    L = rv.road.excitation(rv.road.ISO8608("C"), f, 20.0, cars[0].wheel_positions).factor
+    batch = _far_responses(stacked, f, L)
+    for b, maps in enumerate(single):
+        alone = _far_responses(maps, f, L)
+        for got, want in zip(batch[1:], alone[1:], strict=True):
+            np.testing.assert_allclose(got[b], want[0], rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("model, labels, speed", [
+    ("tandem_truck", ["axle.1.roll_accel", "bogie.roll_accel"], 0.5),
+    ("tandem_truck", ["axle.1.roll_accel", "bogie.roll_accel"], 1.0),
+    ("full_car", ["body.roll_accel"], 0.3)])
+def test_rolls_on_a_single_profile_road_vanish_at_walking_speed(model, labels, speed):
+    """Reproduction: on a fully correlated (single-profile) road a symmetric vehicle does not
+    roll, but at 0.3-1 m/s the far low band lies so far below the dynamics that each
+    wheel's FRF is rounding noise of cancelling modal terms; that noise was read as a
+    slope and the roll called infinite ('grows as f^-2 towards 0 Hz'). Its variance on a
+    grid is zero to rounding; with partially coherent tracks the roll is real and still
+    analysed."""
+    from randvib.divergence import response_divergences
+
+    car = rv.vehicles.MODELS[model]()
+    road = rv.road.ISO8608("C")
+    assert response_divergences(car, road, rv.road.FullyCorrelated(), speed, labels) == {}
+    res = rv.analyze(car, road, speed, outputs=labels)
+    for label in labels:          # [rad/s²]; a real roll on class C is ~0.1-1 rad/s²
+        assert res.rms(label) < 1e-9
+    ends = rv.divergence.end_behaviour(car.real_modal_form(labels), road,
+                                       rv.road.Isotropic(), speed, car.wheel_positions)
+    assert np.all(np.isfinite(ends.low)) and np.all(np.isfinite(ends.high))
+
+
+@pytest.mark.parametrize("model", sorted(rv.vehicles.MODELS))
+def test_every_output_of_every_model_analyses_without_a_numerical_warning(model):
+    """All outputs (velocities and rotations too, some exactly zero at far points: 0/0 in a
+    slope), on an unbounded road with a closed-form coherence: no RuntimeWarning (pytest
+    turns one into an error) and every exponent a number or NaN, never inf."""
+    car = rv.vehicles.MODELS[model]()
+    road = rv.road.KimKawatani(0.003)
+    ends = rv.divergence.end_behaviour(car.real_modal_form(list(car.outputs.labels)), road,
+                                       rv.road.Isotropic(), 20.0, car.wheel_positions)
+    for exponents in (ends.low, ends.high):
+        assert not np.any(np.isinf(exponents))
+    rv.analyze(car, road, 20.0, coherence=rv.road.Isotropic())
 
 
 @pytest.mark.parametrize("where, exponent, order, diverges", [

@@ -106,8 +106,14 @@ def test_newmark_takes_the_scan_on_long_records(case, monkeypatch):
     for name in ("u", "v", "a"):
         _agree(getattr(fast, name), getattr(ref, name))
         assert getattr(fast, name).flags.c_contiguous        # an array each, not views
+    lean = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
+                   accelerations=False)                       # the scan's [u, v] split
+    assert planned == [1, 1] and lean.a is None
+    for name in ("u", "v"):
+        _agree(getattr(lean, name), getattr(ref, name))
+        assert getattr(lean, name).flags.c_contiguous
     newmark(car.M, car.C, car.K, p[:nm.SCAN_MIN_STEPS - 1], DT, scheme=scheme)
-    assert planned == [1]
+    assert planned == [1, 1]
 
 
 @pytest.mark.parametrize("chunk", [1, 256, 1000, 5000])
@@ -246,11 +252,14 @@ def test_bad_input(p, x0, match):
         run_scan(scan_plan(rec.A, rec.B1, rec.B0), p, x0)
 
 
-@pytest.mark.parametrize("split", [[1], [1, 2], [2, 0], [3, -1]])
+@pytest.mark.parametrize("split", [[1], [1, 2], [2, 0], [3, -1], [], [1.9, 1.2], "11",
+                                   [True, True], np.array([1.0, 1.0]), 2])
 def test_bad_split_is_an_error(split):
-    """The widths must be positive and add up to the outputs (2 here)."""
+    """The widths must be positive integers adding up to the outputs (2 here): never
+    truncated floats, booleans, characters or a bare number."""
     rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
-    with pytest.raises(ValueError, match=r"split: expected positive widths adding up to 2"):
+    with pytest.raises(ValueError, match=r"split: expected positive integer widths adding "
+                                         r"up to 2, got"):
         run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((10, 1)), np.zeros(2),
                  split=split)
 

@@ -80,8 +80,8 @@ class NewmarkResult:
     """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
     (``a`` is None when :func:`newmark` was asked not to compute it). From the modal scan
     (the default path of long records) each is a C-contiguous array of its own; from the
-    other fast paths ``u`` and ``v`` may be column views of one (nt, 2n) array (copy one
-    to keep it contiguous).
+    other paths ``u`` and ``v`` may be column views of one (nt, 2n) array (copy one to keep
+    it contiguous).
 
     Attributes
     ----------

@@ -30,8 +30,10 @@ the eigenvalues are not finite or do not come in conjugate pairs.
 from __future__ import annotations
 
 import itertools
+import operator
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import overload
 
 import numpy as np
 
@@ -260,6 +262,12 @@ def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
     return mat
 
 
+@overload
+def run_scan(plan: ScanPlan, p, x0, *, split: None = None,
+             compiled: bool = False) -> np.ndarray: ...
+@overload
+def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int],
+             compiled: bool = False) -> list[np.ndarray]: ...
 def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
              compiled: bool = False) -> np.ndarray | list[np.ndarray]:
     """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
@@ -328,10 +336,7 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
     if nt < 1:
         raise ValueError("p: needs at least one time step, got 0")
     total = plan.output_map.shape[1]
-    widths = [total] if split is None else [int(c) for c in split]
-    if min(widths) < 1 or sum(widths) != total:
-        raise ValueError(f"split: expected positive widths adding up to {total}, got "
-                         f"{list(split or [])}")
+    widths = [total] if split is None else _widths(split, total)
     edges = np.cumsum([0, *widths])
     first = x0 if plan.extra is None else np.concatenate(
         [x0, plan.extra[0] @ x0 + plan.extra[1] @ p[0]])
@@ -344,6 +349,19 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
         _scan_chunks(plan, p, plan.modal @ x0, list(zip(outs, maps, strict=True)),
                      recursion_kernel() if compiled else None)
     return outs[0] if split is None else outs
+
+
+def _widths(split, total: int) -> list[int]:
+    """The column widths of ``split`` (positive integers adding up to ``total``)."""
+    problem = f"split: expected positive integer widths adding up to {total}, got "
+    try:
+        widths = [operator.index(c) for c in split]
+    except TypeError:
+        raise ValueError(problem + repr(split)) from None
+    if isinstance(split, str) or any(isinstance(c, bool | np.bool_) for c in split) \
+            or not widths or min(widths) < 1 or sum(widths) != total:
+        raise ValueError(problem + repr(list(split) if not isinstance(split, str) else split))
+    return widths
 
 
 def _scan_chunks(plan: ScanPlan, p, c0, outputs, kernel=None) -> None:
