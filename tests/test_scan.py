@@ -76,11 +76,6 @@ def test_scan_equals_the_reference_loop(case, length):
                   method="reference")
     for name, cols in (("u", slice(0, n)), ("v", slice(n, 2 * n)), ("a", slice(2 * n, None))):
         _agree(fast[:, cols], getattr(ref, name))
-    # the same outputs as three arrays of their own, each written in place, each contiguous
-    parts = run_scan(scan_plan(rec.A, rec.B1, rec.B0, extra), p, x0, split=[n, n, n])
-    for part, name in zip(parts, ("u", "v", "a"), strict=True):
-        assert part.shape == (p.shape[0], n) and part.flags.c_contiguous
-        _agree(part, getattr(ref, name))
     lean = run_scan(plan, p, x0)                                  # no accelerations
     assert lean.shape == (p.shape[0], 2 * n)
     _agree(lean[:, :n], ref.u)
@@ -105,13 +100,11 @@ def test_newmark_takes_the_scan_on_long_records(case, monkeypatch):
                   method="reference")
     for name in ("u", "v", "a"):
         _agree(getattr(fast, name), getattr(ref, name))
-        assert getattr(fast, name).flags.c_contiguous        # an array each, not views
     lean = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
-                   accelerations=False)                       # the scan's [u, v] split
+                   accelerations=False)                       # the scan without a
     assert planned == [1, 1] and lean.a is None
     for name in ("u", "v"):
         _agree(getattr(lean, name), getattr(ref, name))
-        assert getattr(lean, name).flags.c_contiguous
     newmark(car.M, car.C, car.K, p[:nm.SCAN_MIN_STEPS - 1], DT, scheme=scheme)
     assert planned == [1, 1]
 
@@ -250,18 +243,6 @@ def test_bad_input(p, x0, match):
     rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
     with pytest.raises(ValueError, match=match):
         run_scan(scan_plan(rec.A, rec.B1, rec.B0), p, x0)
-
-
-@pytest.mark.parametrize("split", [[1], [1, 2], [2, 0], [3, -1], [], [1.9, 1.2], "11",
-                                   [True, True], np.array([1.0, 1.0]), 2])
-def test_bad_split_is_an_error(split):
-    """The widths must be positive integers adding up to the outputs (2 here): never
-    truncated floats, booleans, characters or a bare number."""
-    rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
-    with pytest.raises(ValueError, match=r"split: expected positive integer widths adding "
-                                         r"up to 2, got"):
-        run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((10, 1)), np.zeros(2),
-                 split=split)
 
 
 def test_no_step_is_an_error():

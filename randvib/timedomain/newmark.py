@@ -78,10 +78,9 @@ SCAN_MIN_STEPS = 20_000
 @dataclass
 class NewmarkResult:
     """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
-    (``a`` is None when :func:`newmark` was asked not to compute it). From the modal scan
-    (the default path of long records) each is a C-contiguous array of its own; from the
-    other paths ``u`` and ``v`` may be column views of one (nt, 2n) array (copy one to keep
-    it contiguous).
+    (``a`` is None when :func:`newmark` was asked not to compute it). They may be column
+    views of one (nt, 2n) or (nt, 3n) array (one output product fills them all; copy one to
+    keep it contiguous).
 
     Attributes
     ----------
@@ -499,10 +498,10 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool, compiled: bool
         # (the eigen-decomposition, once: the modal sections reuse it if the scan declines)
         eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
         plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
-    if plan is not None:                          # u, v (and a): an array each
-        parts = run_scan(plan, p, x0, split=[n] * (3 if accelerations else 2),
-                         compiled=compiled)
-        return parts[0], parts[1], (parts[2] if accelerations else None)
+    if plan is not None:                          # u, v, a: column views of one array
+        states = run_scan(plan, p, x0, compiled=compiled)
+        return states[:, :n], states[:, n:2 * n], (states[:, 2 * n:] if accelerations
+                                                   else None)
     if n <= MAX_DOF:
         if extra is None:
             x, a = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None

@@ -29,11 +29,7 @@ the eigenvalues are not finite or do not come in conjugate pairs.
 
 from __future__ import annotations
 
-import itertools
-import operator
-from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import overload
 
 import numpy as np
 
@@ -262,14 +258,7 @@ def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
     return mat
 
 
-@overload
-def run_scan(plan: ScanPlan, p, x0, *, split: None = None,
-             compiled: bool = False) -> np.ndarray: ...
-@overload
-def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int],
-             compiled: bool = False) -> list[np.ndarray]: ...
-def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
-             compiled: bool = False) -> np.ndarray | list[np.ndarray]:
+def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
     """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
     (nt, n_in) from ``x0`` (m,).
 
@@ -281,11 +270,6 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
         Loads [units of ``p``], ``p_i`` at step ``i``.
     x0 : numpy.ndarray (m,)
         State at step 0 [units of ``x``].
-    split : sequence of int, optional
-        Widths of consecutive column groups of the outputs (summing to ``m [+ e]``), each
-        returned as its own C-contiguous array (e.g. ``[n, n, n]`` for Newmark's ``u``,
-        ``v``, ``a``): written there directly, no copy, and every array small enough to
-        be reused by the allocator where one wide array would be fresh pages each call.
     compiled : bool, default False
         Run the modal coordinates through the Numba-compiled recursion
         (:mod:`randvib.timedomain.compiled`) instead of the blocked scan in numpy (same
@@ -296,15 +280,13 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
 
     Returns
     -------
-    numpy.ndarray (nt, m [+ e]), or list of numpy.ndarray with ``split``
-        The states, then the extra outputs (row 0 from ``x0`` and ``p_0``); with ``split``
-        their column groups, (nt, width) each.
+    numpy.ndarray (nt, m [+ e])
+        The states, then the extra outputs (row 0 from ``x0`` and ``p_0``).
 
     Raises
     ------
     ValueError
-        If ``p`` has no step, the shapes of ``p`` or ``x0`` do not fit the plan, or the
-        widths of ``split`` are not positive or do not add up to the outputs.
+        If ``p`` has no step or the shapes of ``p`` or ``x0`` do not fit the plan.
     ImportError
         With ``compiled=True`` if Numba is not installed.
 
@@ -319,10 +301,6 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
     >>> x = run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((5000, 1)), [1.0, 0.0])
     >>> round(float(np.abs(x[:, 0]).max()), 9), bool(np.allclose((x ** 2).sum(1), 1.0))
     (1.0, True)
-    >>> u, v = run_scan(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((5000, 1)), [1.0, 0.0],
-    ...                 split=[1, 1])
-    >>> bool(np.allclose(np.column_stack([u, v]), x, rtol=0, atol=1e-15))  # (GEMM rounding)
-    True
     """
     p = np.ascontiguousarray(p, dtype=float)
     x0 = np.asarray(x0, dtype=float)
@@ -335,39 +313,19 @@ def run_scan(plan: ScanPlan, p, x0, *, split: Sequence[int] | None = None,
     nt = p.shape[0]
     if nt < 1:
         raise ValueError("p: needs at least one time step, got 0")
-    total = plan.output_map.shape[1]
-    widths = [total] if split is None else _widths(split, total)
-    edges = np.cumsum([0, *widths])
-    first = x0 if plan.extra is None else np.concatenate(
-        [x0, plan.extra[0] @ x0 + plan.extra[1] @ p[0]])
-    outs = [np.empty((nt, c)) for c in widths]
-    for out, (lo, hi) in zip(outs, itertools.pairwise(edges), strict=True):
-        out[0] = first[lo:hi]
+    out = np.empty((nt, plan.output_map.shape[1]))
+    out[0, :m] = x0
+    if plan.extra is not None:
+        E, F = plan.extra
+        out[0, m:] = E @ x0 + F @ p[0]
     if nt > 1:
-        maps = [np.ascontiguousarray(plan.output_map[:, lo:hi])
-                for lo, hi in itertools.pairwise(edges)]
-        _scan_chunks(plan, p, plan.modal @ x0, list(zip(outs, maps, strict=True)),
-                     recursion_kernel() if compiled else None)
-    return outs[0] if split is None else outs
+        _scan_chunks(plan, p, plan.modal @ x0, out, recursion_kernel() if compiled else None)
+    return out
 
 
-def _widths(split, total: int) -> list[int]:
-    """The column widths of ``split`` (positive integers adding up to ``total``)."""
-    problem = f"split: expected positive integer widths adding up to {total}, got "
-    try:
-        widths = [operator.index(c) for c in split]
-    except TypeError:
-        raise ValueError(problem + repr(split)) from None
-    if isinstance(split, str) or any(isinstance(c, bool | np.bool_) for c in split) \
-            or not widths or min(widths) < 1 or sum(widths) != total:
-        raise ValueError(problem + repr(list(split) if not isinstance(split, str) else split))
-    return widths
-
-
-def _scan_chunks(plan: ScanPlan, p, c0, outputs, kernel=None) -> None:
-    """Rows 1 .. nt-1 of the outputs, chunk by chunk, from the modal state ``c0`` at step 0
-    (``outputs``: pairs of an array and the columns of the output map that fill it;
-    ``kernel``: the compiled modal recursion, else the blocked scan in numpy)."""
+def _scan_chunks(plan: ScanPlan, p, c0, out, kernel=None) -> None:
+    """Rows 1 .. nt-1 of ``out``, chunk by chunk, from the modal state ``c0`` at step 0
+    (``kernel``: the compiled modal recursion, else the blocked scan in numpy)."""
     L, k2 = plan.block, plan.load_map.shape[1]
     nt, n_in = p.shape
     nblk = min(plan.nblk, -(-(nt - 1) // L))
@@ -400,8 +358,7 @@ def _scan_chunks(plan: ScanPlan, p, c0, outputs, kernel=None) -> None:
             kernel(modes_in[:k], modes_out[:k], lam, state)
             if plan.extra is not None:
                 gemm_in[:k, k2:] = p[s:e]
-            for out, output_map in outputs:
-                np.matmul(gemm_in[:k], output_map, out=out[s:e])
+            np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
             continue
         if k < rows:
             loads[k:rows] = 0.0
@@ -418,5 +375,4 @@ def _scan_chunks(plan: ScanPlan, p, c0, outputs, kernel=None) -> None:
         if plan.extra is not None:
             gemm_in[:k, :k2] = modal[:k]
             gemm_in[:k, k2:] = p[s:e]
-        for out, output_map in outputs:
-            np.matmul(gemm_in[:k], output_map, out=out[s:e])
+        np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
