@@ -95,27 +95,30 @@ HOW = [
     "or 4.7 ms depending on what ran before it (fresh pages for its temporaries at every "
     "call, or not), which had moved this ratio between 0.8 and 1.5.",
     "",
-    "Why the missed targets are missed (measured on this machine):",
+    "Why the missed targets are missed, and how close the others are (measured on this "
+    "machine):",
     "",
     "* **FRF floor**: the floor counts the two products at the GEMM rate of a 768³ product; "
     "these products have inner dimensions 12 and 26 and run at 25–29 GFLOP/s in OpenBLAS "
     "(0.5 ms, not 0.2), and with the complex reciprocals and scaling the evaluator alone is "
-    "0.9 ms (2.4x the floor). The rest of the 3.1 ms is some fifteen pieces of 0.02–0.4 ms "
+    "0.9 ms (2.4x the floor). The rest of the 3.0 ms is some fifteen pieces of 0.02–0.4 ms "
     "each (eigen-decomposition and real basis 0.4, stack of `[L; sL; s²L]` 0.17, divergence "
-    "check 0.55, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
+    "check 0.25, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
     "0.12). The numpy script does the same algebra in complex arithmetic without those "
     "checks and indices, at about the same time: within 2x of the floor, or 2x the script, "
     "needs one compiled kernel for the whole pipeline, not numpy calls.",
-    "* **Newmark vs Numba**: the textbook loop does ~200 multiply-adds per step in compiled "
-    "scalar code (94 ns per step at the quick run's 2e5 steps, 160 ns at 1e6, where its "
-    "168 MB of output no longer stays in cache). The scan spends ~120 ns per step in numpy "
-    "calls over cache-sized chunks (output GEMM 29 ns, cumulative sum 21, two complex "
-    "scalings 14, copies 14, first touch of the output 25): 1.1x at 1e6 steps, 0.9x at "
-    "2e5; 1.5x needs a compiled recurrence.",
-    "* **Sweep vs batched numpy** (at the target's edge): with the allocator pinned the "
-    "baseline no longer page-faults on its temporaries (3.4–3.6x before the pin). Of "
-    "randvib's 0.34 ms per design, 53 % are the response products, 19 % the divergence "
-    "check (34 far frequencies per design, which the baseline does not make) and 11 % the "
+    "* **Newmark vs Numba** (at the target's edge: single quick runs 1.41–1.56x, 1.55x at "
+    "1e6 steps): the textbook loop does ~200 multiply-adds per step in compiled scalar code "
+    "(~95 ns per step at 2e5 steps). With the compiled recursion randvib takes ~65 ns: the "
+    "recursion itself 8, the load product 7, the output product 18, the load sums and the "
+    "copy of the loads beside the modal states 8, the rest first touch of the 34 MB output "
+    "and the calls per chunk of 2,048 steps; input checks and set-up add ~1 ms per call. "
+    "Numpy only, the blocked scan's scalings and cumulative sums take the recursion's place "
+    "(~110 ns per step, 0.85–0.94x).",
+    "* **Sweep vs batched numpy** (met, with little margin: single quick runs 2.95–3.37x): "
+    "with the allocator pinned the baseline no longer page-faults on its temporaries. Of "
+    "randvib's 0.31 ms per design, 60 % are the response products, 12 % the divergence "
+    "check (20 far frequencies per design, which the baseline does not make) and 11 % the "
     "eigen-decompositions.",
 ]
 
