@@ -1,9 +1,9 @@
 """Newmark-beta integration of the 7-DOF full car against a Numba-compiled textbook loop
 and ``scipy.signal.dlsim`` with the recurrence precomputed.
 
-randvib is timed as installed with its ``fast`` extra (the default ``method="auto"`` then
-runs the modal scan's recursion compiled by Numba) and with numpy only
-(``method="filter"``, what an installation without Numba runs)."""
+randvib is timed with ``method="compiled"`` (the modal scan's recursion compiled by Numba,
+the ``fast`` extra; its start-up, like the baseline's compilation, happens before the
+timing) and by default (numpy only)."""
 
 from __future__ import annotations
 
@@ -41,21 +41,22 @@ def run(steps: int, dlsim_steps: int, repeat: int) -> dict:
     car = rv.vehicles.full_car()
     M, C, K = car.M, car.C, car.K
     p = load(car, steps)
-    res = rv.timedomain.newmark(M, C, K, p, DT)            # (compiles randvib's kernel)
+    method = "compiled" if compiled.available() else "auto"
+    res = rv.timedomain.newmark(M, C, K, p, DT, method=method)   # (loads randvib's kernel)
     nb.numba_newmark(M, C, K, p[:16], DT)                  # compile outside the timing
     agreement = {"numba": _agree("numba", (res.u, res.v, res.a),
                                  nb.numba_newmark(M, C, K, p, DT)),
                  "numpy_only": _agree("numpy only", (res.u, res.v, res.a), _uva(
-                     rv.timedomain.newmark(M, C, K, p, DT, method="filter")))}
+                     rv.timedomain.newmark(M, C, K, p, DT)))}
     system = nb.dlsim_system(M, C, K, DT)
     pd = p[:dlsim_steps]
     agreement["dlsim"] = _agree("dlsim", (res.u[:dlsim_steps], res.v[:dlsim_steps],
                                           res.a[:dlsim_steps]), nb.dlsim_newmark(system, M, pd))
     t = best_interleaved({
-        "randvib": lambda: rv.timedomain.newmark(M, C, K, p, DT),
-        "randvib_no_accelerations": lambda: rv.timedomain.newmark(M, C, K, p, DT,
-                                                                  accelerations=False),
-        "randvib_numpy_only": lambda: rv.timedomain.newmark(M, C, K, p, DT, method="filter"),
+        "randvib": lambda: rv.timedomain.newmark(M, C, K, p, DT, method=method),
+        "randvib_no_accelerations": lambda: rv.timedomain.newmark(
+            M, C, K, p, DT, method=method, accelerations=False),
+        "randvib_numpy_only": lambda: rv.timedomain.newmark(M, C, K, p, DT),
         "numba": lambda: nb.numba_newmark(M, C, K, p, DT)}, repeat)
     t["dlsim_extrapolated"] = best(lambda: nb.dlsim_newmark(system, M, pd), 1) * steps \
         / dlsim_steps

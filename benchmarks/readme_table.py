@@ -36,13 +36,14 @@ ROWS = [
      ">= 3", "{:.2f}x"),
     ("sweep_bytes_per_design", "memory kept per design by a sweep result", "", "<= 100",
      "{:,.0f} B"),
-    ("newmark_vs_numba", "Newmark-β, 7-DOF car, u, v and a (randvib with its `fast` "
-     "extra: compiled modal recursion)", "Numba-compiled textbook Newmark (Chopra Table "
-     "5.4.2)", ">= 1.5", "{:.2f}x"),
+    ("newmark_vs_numba", "Newmark-β, 7-DOF car, u, v and a, `method=\"compiled\"` "
+     "(Numba, the `fast` extra; its ~1 s start-up once per process not timed, as for the "
+     "baseline)", "Numba-compiled textbook Newmark (Chopra Table 5.4.2)", ">= 1.5",
+     "{:.2f}x"),
     ("newmark_vs_numba_no_accelerations", "the same, u and v only", "the same Numba loop "
      "(which computes a anyway)", "", "{:.2f}x"),
-    ("newmark_vs_numba_numpy_only", "the same, u, v and a, numpy only (`method=\"filter\"`, "
-     "as without Numba)", "the same Numba loop", "", "{:.2f}x"),
+    ("newmark_vs_numba_numpy_only", "the same, u, v and a, by default (numpy only)",
+     "the same Numba loop", "", "{:.2f}x"),
     ("newmark_vs_dlsim", "the same, u, v and a", "`scipy.signal.dlsim`, recurrence "
      "precomputed", "", "{:.1f}x"),
     ("import_ratio", "`import randvib`, fresh interpreter", "`import numpy, scipy.linalg, "
@@ -71,11 +72,12 @@ HOW = [
     "above the dynamics, 1e-6 below them, where the modal residues cancel in every form).",
     "* **Newmark** (`randvib/timedomain/scan.py`): a modal scan. In modal coordinates the "
     "recurrence is one complex first-order recurrence per mode; the loads go in and "
-    "`u`, `v`, `a` come out as one real GEMM each per chunk of 2,048 steps. With Numba "
-    "installed (`pip install \"randvib[fast]\"`, `randvib/timedomain/compiled.py`) the "
-    "recurrence is one compiled loop; without it, blocks of up to 256 steps are scaled "
-    "cumulative sums and the block starts a small Toeplitz product per chunk. Taken when "
-    "the eigenvalues allow it (growth over a block <= 1e4, |lambda| <= 1, eigenvectors "
+    "`u`, `v`, `a` come out as one real GEMM each per chunk of 2,048 steps. With "
+    "`method=\"compiled\"` (Numba, `pip install \"randvib[fast]\"`, "
+    "`randvib/timedomain/compiled.py`; opt-in: Numba's start-up costs ~1 s once per "
+    "process) the recurrence is one compiled loop; by default blocks of up to 256 steps "
+    "are scaled cumulative sums and the block starts a small Toeplitz product per chunk. "
+    "Taken when the eigenvalues allow it (growth over a block <= 1e4, |lambda| <= 1, eigenvectors "
     "conditioned below 1e5); otherwise blocks of 8 steps as GEMMs (`blocked.py`, exact for "
     "defective modes), real modal sections (`sections.py`) or the loop. "
     "`accelerations=False` skips the accelerations.",
@@ -107,7 +109,7 @@ HOW = [
     "0.12). The numpy script does the same algebra in complex arithmetic without those "
     "checks and indices, at about the same time: within 2x of the floor, or 2x the script, "
     "needs one compiled kernel for the whole pipeline, not numpy calls.",
-    "* **Newmark vs Numba** (at the target's edge: single quick runs 1.41–1.56x, 1.55x at "
+    "* **Newmark vs Numba** (at the target's edge: single quick runs 1.41–1.57x, 1.55x at "
     "1e6 steps): the textbook loop does ~200 multiply-adds per step in compiled scalar code "
     "(~95 ns per step at 2e5 steps). With the compiled recursion randvib takes ~65 ns: the "
     "recursion itself 8, the load product 7, the output product 18, the load sums and the "

@@ -116,10 +116,11 @@ def test_newmark_compiled_equals_the_reference_loop(case, steps, accelerations):
 
 
 @needs_numba
-@pytest.mark.parametrize("method, runs_kernel", [("auto", True), ("compiled", True),
+@pytest.mark.parametrize("method, runs_kernel", [("auto", False), ("compiled", True),
                                                  ("filter", False)])
-def test_which_methods_run_the_kernel(method, runs_kernel, monkeypatch):
-    """``auto`` runs the compiled recursion when Numba is installed; ``filter`` never."""
+def test_only_the_compiled_method_runs_the_kernel(method, runs_kernel, monkeypatch):
+    """The kernel is opt-in (Numba's start-up costs ~1 s a process): Numba installed or
+    not, ``auto`` and ``filter`` keep to numpy."""
     scan = importlib.import_module("randvib.timedomain.scan")
     calls = []
     kernel = compiled.recursion_kernel()
@@ -130,7 +131,7 @@ def test_which_methods_run_the_kernel(method, runs_kernel, monkeypatch):
     assert bool(calls) == runs_kernel
 
 
-def test_without_numba_compiled_is_an_import_error_and_auto_falls_back(monkeypatch):
+def test_without_numba_compiled_is_an_import_error_and_auto_runs(monkeypatch):
     nm = importlib.import_module("randvib.timedomain.newmark")
     monkeypatch.setattr(nm, "compiled_available", lambda: False)
     car = rv.vehicles.full_car()
@@ -160,7 +161,10 @@ def test_the_kernel_needs_numba(monkeypatch):
     ("import numpy as np, randvib as rv\ncar = rv.vehicles.full_car()\n"
      "rv.timedomain.newmark(car.M, car.C, car.K, np.zeros((300, 7)), 1e-3)", False),
     ("import numpy as np, randvib as rv\ncar = rv.vehicles.full_car()\n"
-     "rv.timedomain.newmark(car.M, car.C, car.K, np.zeros((30000, 7)), 1e-3)", True),
+     "rv.timedomain.newmark(car.M, car.C, car.K, np.zeros((30000, 7)), 1e-3)", False),
+    ("import numpy as np, randvib as rv\ncar = rv.vehicles.full_car()\n"
+     "rv.timedomain.newmark(car.M, car.C, car.K, np.zeros((30000, 7)), 1e-3, "
+     "method='compiled')", True),
 ])
 def test_numba_is_loaded_only_to_run_the_kernel(code, loads_numba):
     if loads_numba and not compiled.available():

@@ -1,9 +1,12 @@
 """The modal recursion ``w_{i+1} = lam w_i + r_{i+1}`` compiled by Numba (optional).
 
-With Numba installed (``pip install "randvib[fast]"``) the modal scan of
-:func:`randvib.timedomain.newmark` (module :mod:`randvib.timedomain.scan`) runs its modal
+With Numba installed (``pip install "randvib[fast]"``), ``newmark(..., method="compiled")``
+(:func:`randvib.timedomain.newmark`, module :mod:`randvib.timedomain.scan`) runs its modal
 coordinates through this one compiled loop instead of the blocked scaled cumulative sums of
-numpy; the loads going in and the outputs coming out stay one real GEMM each. The loop is the
+numpy; the loads going in and the outputs coming out stay one real GEMM each. It is opt-in:
+Numba's start-up and the loading of the cached loop cost about 1 s once per process
+(measured here), more than the loop saves on one record of 10⁶ steps (about 0.05 s), so
+it pays for many long records in one process, not for one. The loop is the
 modal recurrence itself, step after step, so it has no growth inside a block to guard against
 (the scan's other precision guards, on the eigenvectors' conditioning, still decide whether
 the modal path is taken at all).

@@ -25,8 +25,8 @@ that takes the first of these whose precision holds for the matrices:
    ``A = V diag(lam) V^-1``, blocks of steps as scaled cumulative sums, the loads in and
    ``[u, v, a]`` out as one real GEMM each; taken when the eigenvalues decay slowly enough
    over a block, ``|lam| <= 1``, ``V`` is well conditioned (not for defective modes) and
-   ``dt`` is not far below the slowest period. With Numba installed (the ``fast`` extra)
-   the modal recursion itself runs as one compiled loop
+   ``dt`` is not far below the slowest period. With ``method="compiled"`` (Numba, the
+   ``fast`` extra) the modal recursion itself runs as one compiled loop
    (:mod:`randvib.timedomain.compiled`) instead of the blocked cumulative sums;
 2. blocks of steps (:mod:`randvib.timedomain.blocked`, up to :data:`MAX_DOF` DOFs): within a
    block the states are exact superpositions of the block's loads and its starting state,
@@ -560,10 +560,12 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         blocked scan (:mod:`.scan`) when the eigenvalues allow it and the record has at
         least :data:`SCAN_MIN_STEPS` steps (or the model more than 24 DOFs), else blocks of
         steps as GEMMs (up to 24 DOFs), else real modal sections through
-        ``scipy.signal.lfilter``, else the loop; ``"compiled"``: the same, with the modal
-        scan's recursion compiled by Numba (:mod:`.compiled`; ImportError without Numba);
-        ``"auto"`` (default): ``"compiled"`` when Numba is installed, else ``"filter"``;
-        ``"reference"``: the plain step-by-step loop.
+        ``scipy.signal.lfilter``, else the loop; ``"auto"`` (default): the same;
+        ``"compiled"``: the same with the modal scan's recursion compiled by Numba
+        (:mod:`.compiled`; ImportError without Numba), about 1.6 times faster on long
+        records once Numba has started, which costs about 1 s once per process (worth it
+        for many long records in one process, not for one); ``"reference"``: the plain
+        step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
         about a third of the time.
@@ -608,8 +610,7 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     x0 = np.concatenate([u0, v0])
     with hot_path():
         if method != "reference":
-            compiled = method == "compiled" or (method == "auto" and compiled_available())
-            u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations, compiled)
+            u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations, method == "compiled")
         else:
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]
