@@ -313,3 +313,44 @@ def test_track_matrix_reuses_mirrored_separations():
         for a, b in itertools.permutations(range(4), 2):
             np.testing.assert_allclose(gam[:, a, b], model(n, y[a] - y[b], road),
                                        rtol=1e-13, atol=1e-15)
+
+
+@pytest.mark.parametrize("n", [np.array([0.05, 1.0, 300.0]),    # 3 rows of 1.4 MB a chunk
+                               np.array([0.05, 1.0, 2500.0]),   # 1 row of 11 MB a chunk
+                               np.geomspace(0.02, 30.0, 300)],  # full chunks of 16 MB
+                         ids=["few rows", "one row", "full chunks"])
+def test_isotropic_integral_memory_estimate_bounds_its_peak(n, monkeypatch):
+    """The memory guard of the numerical isotropic integral (a road with n_min has no closed
+    form) counts what the integral really holds: tracemalloc's peak stays below the
+    estimate, and the estimate within 2x of it (a guard that refuses work that would fit
+    is no better than one that lets through work that will not)."""
+    import tracemalloc
+
+    from randvib.road import coherence as coherence_module
+
+    estimates = []
+    monkeypatch.setattr(coherence_module, "check_memory",
+                        lambda nbytes, *a: estimates.append(nbytes))
+    road = ISO8608("C", n_min=0.011)
+    tracemalloc.start()
+    try:
+        Isotropic()(n, 1.8, road)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert len(estimates) == 1
+    assert peak <= estimates[0] <= 2.0 * peak
+
+
+def test_isotropic_integral_too_large_is_refused_up_front():
+    """Nodes up to 20 n_max: with n near 5e4 cycles/m, ~1e9 bytes a row; refused under a
+    limit of 100 MB before any node array exists."""
+    import randvib as rv
+    from randvib import WorkTooLargeError
+
+    rv.set_memory_limit("100 MB")
+    try:
+        with pytest.raises(WorkTooLargeError, match=r"n: the isotropic coherence integral"):
+            Isotropic()(np.array([0.05, 5e4]), 1.8, ISO8608("C", n_min=0.011))
+    finally:
+        rv.set_memory_limit(None)

@@ -172,3 +172,36 @@ def test_numba_is_loaded_only_to_run_the_kernel(code, loads_numba):
     out = subprocess.run([sys.executable, "-c", code + "\nimport sys\nprint('numba' in "
                           "sys.modules)"], capture_output=True, text=True, check=True)
     assert out.stdout.split()[-1] == str(loads_numba)
+
+
+@needs_numba
+def test_without_a_writable_cache_the_kernel_compiles_uncached(monkeypatch):
+    """A read-only installation without a writable cache directory: Numba finds no cache
+    locator ("cannot cache function ... no locator available"); the loop is then compiled
+    without a cache and gives the same series."""
+    from numba.core import caching
+
+    monkeypatch.setattr(caching.CacheImpl, "_locator_classes", [])
+    compiled.recursion_kernel.cache_clear()
+    try:
+        lam = np.array([0.9 + 0.1j])
+        w = compiled.modal_recursion(np.ones((50, 1), complex), lam, np.zeros(1, complex))
+    finally:
+        compiled.recursion_kernel.cache_clear()       # (the next caller compiles afresh)
+    i = np.arange(1, 51)
+    np.testing.assert_allclose(w[:, 0], (1 - lam[0] ** i) / (1 - lam[0]), rtol=1e-12, atol=0)
+
+
+def test_run_scan_compiled_without_numba_names_the_parameter(monkeypatch):
+    scan = importlib.import_module("randvib.timedomain.scan")
+    monkeypatch.setattr(scan, "available", lambda: False)
+    car = rv.vehicles.full_car()
+    rec = newmark_module().newmark_recurrence(car.M, car.C, car.K, DT)
+    plan = scan.scan_plan(rec.A, rec.B1, rec.B0)
+    with pytest.raises(ImportError, match=r"compiled=True: .*pip install \"randvib\[fast\]\""):
+        scan.run_scan(plan, np.zeros((100, car.n_dof)), np.zeros(2 * car.n_dof),
+                      compiled=True)
+
+
+def newmark_module():
+    return importlib.import_module("randvib.timedomain.newmark")   # (not the function)

@@ -315,13 +315,15 @@ def test_rolls_on_a_single_profile_road_vanish_at_walking_speed(model, labels, s
 def test_every_output_of_every_model_analyses_without_a_numerical_warning(model):
     """All outputs (velocities and rotations too, some exactly zero at far points: 0/0 in a
     slope), on an unbounded road with a closed-form coherence: no RuntimeWarning (pytest
-    turns one into an error) and every exponent a number or NaN, never inf."""
+    turns one into an error) and every exponent a finite number (with partial coherence
+    between the tracks no output cancels exactly, so none vanishes: NaN would be a
+    genuine output misread as rounding noise)."""
     car = rv.vehicles.MODELS[model]()
     road = rv.road.KimKawatani(0.003)
     ends = rv.divergence.end_behaviour(car.real_modal_form(list(car.outputs.labels)), road,
                                        rv.road.Isotropic(), 20.0, car.wheel_positions)
     for exponents in (ends.low, ends.high):
-        assert not np.any(np.isinf(exponents))
+        assert np.all(np.isfinite(exponents))
     rv.analyze(car, road, 20.0, coherence=rv.road.Isotropic())
 
 

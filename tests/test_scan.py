@@ -14,6 +14,7 @@ import pytest
 
 import randvib as rv
 from randvib.timedomain import newmark
+from randvib.timedomain.compiled import available as compiled_available
 from randvib.timedomain.newmark import newmark_recurrence
 from randvib.timedomain.scan import GROWTH_MAX, run_scan, scan_plan
 
@@ -57,7 +58,11 @@ def _agree(got, want, rtol=RTOL):
                                   "initial_state"])
 @pytest.mark.parametrize("length", ["1", "2", "L-1", "L", "L+1", "chunk-1", "chunk",
                                     "chunk+1", "3 chunks+7"])
-def test_scan_equals_the_reference_loop(case, length):
+@pytest.mark.parametrize("compiled", [False, pytest.param(True, marks=pytest.mark.skipif(
+    not compiled_available(), reason="numba is not installed"))])
+def test_scan_equals_the_reference_loop(case, length, compiled):
+    """The blocked scan in numpy and the compiled recursion alike, at every length that
+    meets a block or chunk boundary."""
     car, scheme, u0, v0 = _case(case)
     beta, gamma = {"average": (0.25, 0.5), "linear": (1 / 6, 0.5)}[scheme]
     rec = newmark_recurrence(car.M, car.C, car.K, DT, beta, gamma)
@@ -71,12 +76,12 @@ def test_scan_equals_the_reference_loop(case, length):
     n = car.n_dof
     x0 = np.concatenate([np.zeros(n) if u0 is None else u0, np.zeros(n) if v0 is None else v0])
     extra = (-rec.Minv @ np.hstack([car.K, car.C]), rec.Minv)     # a from equilibrium
-    fast = run_scan(scan_plan(rec.A, rec.B1, rec.B0, extra), p, x0)
+    fast = run_scan(scan_plan(rec.A, rec.B1, rec.B0, extra), p, x0, compiled=compiled)
     ref = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
                   method="reference")
     for name, cols in (("u", slice(0, n)), ("v", slice(n, 2 * n)), ("a", slice(2 * n, None))):
         _agree(fast[:, cols], getattr(ref, name))
-    lean = run_scan(plan, p, x0)                                  # no accelerations
+    lean = run_scan(plan, p, x0, compiled=compiled)               # no accelerations
     assert lean.shape == (p.shape[0], 2 * n)
     _agree(lean[:, :n], ref.u)
     _agree(lean[:, n:], ref.v)

@@ -38,6 +38,10 @@ from .._validate import (
 )
 from .psd import PowerLaw, RoadPSD
 
+#: Node-long float arrays alive per chunk row of the isotropic integral (its radius, the
+#: PSD there and the road's temporaries: measured 82 B a node per row with one row).
+_CHUNK_TEMPORARIES = 7
+
 __all__ = [
     "ISOTROPIC_CACHE",
     "Coherence",
@@ -282,11 +286,15 @@ class Isotropic(Coherence):
             if top is not None:
                 eta_max = min(eta_max, float(top))
             nodes = self._node_count(float(flat[ok].min()), B, eta_max)
-            check_memory(8.0 * nodes * 4, "n", f"the isotropic coherence integral ({nodes:.3g} "
-                         f"quadrature nodes for n up to {flat.max():.4g} cycles/m)")
+            rows = int(max(1, min(256, 16e6 // (8 * nodes))))       # ~16 MB of work per chunk
+            # four node-long arrays (nodes, weights, J1 weights, panel ends) and a chunk's
+            # temporaries (:data:`_CHUNK_TEMPORARIES` per row it holds)
+            held = min(rows, int(np.count_nonzero(ok)))
+            check_memory(8.0 * nodes * (4 + _CHUNK_TEMPORARIES * held), "n",
+                         f"the isotropic coherence integral ({nodes:.3g} quadrature nodes "
+                         f"for n up to {flat.max():.4g} cycles/m)")
             edges, eta, wts = self._nodes(float(flat[ok].min()), B, eta_max)
             j1w = special.j1(c * eta) * wts
-            rows = int(max(1, min(256, 16e6 // (8 * eta.size))))    # ~16 MB of work per chunk
             tail_j0 = special.j0(c * eta_max) / c
             panel_end = np.repeat(edges[1:], _GL_X.size)
             idx = np.flatnonzero(ok)

@@ -5,7 +5,7 @@ With Numba installed (``pip install "randvib[fast]"``), ``newmark(..., method="c
 coordinates through this one compiled loop instead of the blocked scaled cumulative sums of
 numpy; the loads going in and the outputs coming out stay one real GEMM each. It is opt-in:
 Numba's start-up and the loading of the cached loop cost about 1 s once per process
-(measured here), more than the loop saves on one record of 10⁶ steps (about 0.05 s), so
+(measured here), more than the loop saves on one record of 10⁶ steps (0.05–0.1 s), so
 it pays for many long records in one process, not for one. The loop is the
 modal recurrence itself, step after step, so it has no growth inside a block to guard against
 (the scan's other precision guards, on the eigenvectors' conditioning, still decide whether
@@ -58,7 +58,9 @@ def recursion_kernel():
     :func:`modal_recursion` (for callers that run it on many chunks of one series).
 
     Numba is imported and the loop compiled (or loaded from its on-disk cache) on the first
-    call.
+    call. Where Numba finds no writable cache location (a read-only installation without a
+    writable ``NUMBA_CACHE_DIR`` or home directory) the loop is compiled without a cache,
+    once per process (about 1 s more at its first call).
 
     Returns
     -------
@@ -83,7 +85,10 @@ def recursion_kernel():
         raise ImportError(INSTALL_HINT)
     from numba import njit
 
-    return njit(cache=True, nogil=True)(_recursion)
+    try:
+        return njit(cache=True, nogil=True)(_recursion)
+    except RuntimeError:        # no writable cache location (Numba's "no locator available")
+        return njit(cache=False, nogil=True)(_recursion)   # compiled anew in each process
 
 
 def modal_recursion(r: np.ndarray, lam: np.ndarray, state: np.ndarray,

@@ -562,10 +562,11 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         steps as GEMMs (up to 24 DOFs), else real modal sections through
         ``scipy.signal.lfilter``, else the loop; ``"auto"`` (default): the same;
         ``"compiled"``: the same with the modal scan's recursion compiled by Numba
-        (:mod:`.compiled`; ImportError without Numba), about 1.6 times faster on long
+        (:mod:`.compiled`; ImportError without Numba), about 1.5 times faster on long
         records once Numba has started, which costs about 1 s once per process (worth it
-        for many long records in one process, not for one); ``"reference"``: the plain
-        step-by-step loop.
+        for many long records in one process, not for one); where the scan is not taken
+        (shorter records of up to 24 DOFs, or eigenvalues the scan declines) it is the
+        same as ``"filter"``; ``"reference"``: the plain step-by-step loop.
     accelerations : bool
         Compute the accelerations (from equilibrium); False leaves ``a`` None and saves
         about a third of the time.

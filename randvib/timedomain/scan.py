@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compiled import recursion_kernel
+from .compiled import INSTALL_HINT, available, recursion_kernel
 
 __all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "scan_plan"]
 
@@ -313,6 +313,8 @@ def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
     nt = p.shape[0]
     if nt < 1:
         raise ValueError("p: needs at least one time step, got 0")
+    if compiled and not available():
+        raise ImportError(f"compiled=True: {INSTALL_HINT}")
     out = np.empty((nt, plan.output_map.shape[1]))
     out[0, :m] = x0
     if plan.extra is not None:
