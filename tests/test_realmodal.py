@@ -42,11 +42,27 @@ def test_batched_real_form_equals_stacked_solves(designs):
     L = rv.road.excitation(ISO8608("C"), F, 20.0, cars[0].wheel_positions).factor
     maps = real_modal_maps(*_stack(cars, outputs))
     assert maps is not None
-    Y = ResponseEvaluator(W, L, cars[0].n_dof, len(outputs), batch=len(cars))(maps)
+    sums = np.full((len(cars), len(outputs)), np.nan)
+    Y = ResponseEvaluator(W, L, cars[0].n_dof, len(outputs), batch=len(cars))(maps, sums=sums)
     Y = Y.view(complex).reshape(len(cars), len(outputs), *L.shape[1:])
     for b, car in enumerate(cars):
         ref = _solve_reference(car, outputs, L)
         np.testing.assert_allclose(Y[b], ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+        # the fused sums of squares: sum over tracks and frequencies of |Y|² per output
+        np.testing.assert_allclose(sums[b], (np.abs(ref) ** 2).sum(axis=(1, 2)), rtol=1e-9,
+                                   atol=0)
+
+
+@pytest.mark.parametrize("shape", [(2, 1), (1, 2), (2,), (2, 2, 1)])
+def test_sums_of_a_wrong_shape_are_named(shape):
+    """Room for at least the batch's designs, one column per output."""
+    cars = [rv.vehicles.quarter_car(), rv.vehicles.quarter_car(cs=2e4)]
+    outputs = ["body.accel", "stroke.W"]
+    L = rv.road.excitation(ISO8608("C"), F, 20.0, cars[0].wheel_positions).factor
+    maps = real_modal_maps(*_stack(cars, outputs))
+    with pytest.raises(ValueError, match=r"sums: expected shape \(>= 2, 2\)"):
+        ResponseEvaluator(W, L, cars[0].n_dof, len(outputs), batch=2)(maps,
+                                                                      sums=np.empty(shape))
 
 
 @pytest.mark.parametrize("model", ["full_car", "walking_beam", "tandem_truck"])

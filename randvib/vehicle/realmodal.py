@@ -271,6 +271,10 @@ class ResponseEvaluator:
                 self.Y = borrow(self._out_shape)
                 self._own.append(self.Y)
             out = self.Y
+        if sums is not None and (sums.ndim != 2 or sums.shape[0] < B
+                                 or sums.shape[1] != maps.G.shape[1]):
+            raise ValueError(f"sums: expected shape (>= {B}, {maps.G.shape[1]}), got "
+                             f"{sums.shape}")
         _check_nonsingular(maps, self.w)
         Z, L3, inv, w = self.Z, self.L3, self.inv, self.w
         if Z is None or L3 is None or inv is None:
