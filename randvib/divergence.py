@@ -14,7 +14,10 @@ need not be. Two causes are decided here from the model itself, never from the u
   wheel's — is read off the exact response far outside the model's dynamics: a decade below
   a hundredth of the slowest mode (and of ``v / span``, where delays and coherence are in
   their asymptotic regime) and a decade above twenty times the fastest mode, the
-  band-averaged log-log slope of ``|Y|²`` minus that of ``G``.
+  band-averaged log-log slope of ``|Y|²`` minus that of ``G``; on one profile or on fully
+  correlated or independent tracks also three decades further down, the lower reading
+  kept (wheel inputs that nearly cancel, e.g. front and rear tracks of slightly different
+  widths, hand the low end to a lower order only there).
 * **an undamped mode** (damping ratio 0) that the road excites and the output observes.
 
 Both are reported as :class:`~randvib.spectra.Divergence` entries, which make the
@@ -45,12 +48,27 @@ _ZERO = 1e-14           # far PSD below this share of the uncancelled one: it va
 _NOISE = 1e2 * np.finfo(float).eps ** 2
 _POINTS = 17            # a far band (a decade) is a 17-point log grid ...
 _ENDS = _POINTS // 3    # ... of which only the first and last 5 are evaluated
+#: Decades between the low band and a second one below it, read where the road factor is
+#: exact that far down (``Coherence.exact_mixing``: one profile, fully correlated or
+#: independent tracks). Terms of an FRF may nearly cancel down to far below the dynamics
+#: (the body's warp when the front and rear tracks differ by 0.8 %, on independent
+#: tracks: a stroke follows the road height below ~3e-4 cycles/m, its velocity above), so
+#: the low end's order is the lower of the two bands' readings (a sum of powers of f only
+#: flattens towards 0 Hz; the deeper band may vanish into rounding, never gain a term).
+_DEEP = 3.0
+#: ... where a reading counts only above this multiple of the rounding floor: that far
+#: down the modal residues' own rounding (eps times the eigenvectors' conditioning) shows
+#: (measured against stacked solves: up to 12 % apart below 4e10 eps² floor, within 1e-6
+#: above 1e12; a genuine lower order, the stroke of the tracks of unequal widths, at 1e26)
+_TRUST = 1e12 * np.finfo(float).eps ** 2
 
 
-def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarray, np.ndarray]:
-    """The far bands [Hz], (10,) each: a decade below ``f_lo`` and a decade above ``f_hi``,
-    each the first and last ``_ENDS`` points of a ``_POINTS``-point log grid (the slope is
-    read off the means of these two ends; the points between them are not evaluated)."""
+def _far_grids(fn: np.ndarray, speed: float,
+               wheel_positions) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The far bands [Hz], (10,) each: a decade below ``f_lo``, a decade above ``f_hi`` and
+    a decade :data:`_DEEP` decades below the first, each the first and last ``_ENDS``
+    points of a ``_POINTS``-point log grid (the slope is read off the means of these two
+    ends; the points between them are not evaluated)."""
     fn = fn[np.isfinite(fn) & (fn > 0)]
     xs = [float(w[1]) for w in wheel_positions]
     ys = [float(w[2]) for w in wheel_positions]
@@ -64,7 +82,8 @@ def _far_grids(fn: np.ndarray, speed: float, wheel_positions) -> tuple[np.ndarra
     # (a decade each: exp of a linear grid is geomspace without its per-call overhead)
     decade = np.linspace(-np.log(10.0), 0.0, _POINTS)
     decade = np.concatenate([decade[:_ENDS], decade[-_ENDS:]])
-    return np.exp(np.log(f_lo) + decade), np.exp(np.log(10.0 * f_hi) + decade)
+    low = np.exp(np.log(f_lo) + decade)
+    return low, np.exp(np.log(10.0 * f_hi) + decade), low * 10.0 ** -_DEEP
 
 
 def _order(measured: np.ndarray) -> np.ndarray:
@@ -194,8 +213,10 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     independent inputs cancels to round-off there (e.g. a roll on a single-profile road), and
     so does one within 100 ``eps²`` of the rounding floor of its modal sum (the same roll
     far below the dynamics, at a walking speed, where each wheel's FRF is itself a sum of
-    cancelling terms): it vanishes, it has no trend. Both far bands are evaluated in one
-    excitation and one modal evaluation.
+    cancelling terms): it vanishes, it has no trend. The low end is read a second time
+    three decades further down where the road factor is exact there (one profile, fully
+    correlated or independent tracks), the lower order kept; all far bands are evaluated
+    in one excitation and one modal evaluation.
 
     Parameters
     ----------
@@ -243,9 +264,13 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     fn = np.sqrt(np.abs(maps.c0)).ravel() / (2.0 * np.pi)
     out = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
     orders = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
-    ends = [(where, slope, f) for where, slope, f in zip(
-        ("low", "high"), (s_low, s_high), _far_grids(fn, speed, wheel_positions), strict=True)
-        if slope is not None and np.isfinite(slope)]
+    low, high, deep = _far_grids(fn, speed, wheel_positions)
+    # the deeper low band where the road factor is exact there (one profile, or tracks
+    # fully correlated or independent: Coherence.exact_mixing)
+    exact = coherence is None or getattr(coherence, "exact_mixing", False)
+    ends = [(where, slope, f) for where, slope, f in zip(       # (increasing f)
+        ("deep", "low", "high"), (s_low, s_low, s_high), (deep, low, high), strict=True)
+        if slope is not None and np.isfinite(slope) and (where != "deep" or exact)]
     if not ends:
         return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
     f_all = np.concatenate([f for _, _, f in ends])
@@ -263,14 +288,20 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
         k_order = _order((np.log(y[..., 1] / y[..., 0])
                           - np.log(road_sums[:, 1] / road_sums[:, 0])) / span)
     y_band = y.sum(axis=-1)
+    floor_band = floor.reshape(B, p, nb, 2 * k).sum(axis=-1)
     vanishes = (y_band <= _ZERO * reference.reshape(B, p, nb, 2 * k).sum(axis=-1)) \
-        | (y_band <= _NOISE * floor.reshape(B, p, nb, 2 * k).sum(axis=-1))
+        | (y_band <= _NOISE * floor_band)
+    if ends[0][0] == "deep":                 # (read there only far above the rounding)
+        vanishes[..., 0] |= y_band[..., 0] <= _TRUST * floor_band[..., 0]
     k_order = np.where(vanishes, np.nan, k_order)
     excited = np.all(G_road.reshape(nb, 2 * k) > 0, axis=-1)
-    for i, (where, slope, _) in enumerate(ends):
-        if excited[i]:
-            orders[where] = k_order[..., i]
-            out[where] = 2.0 * k_order[..., i] + slope
+    read = {where: k_order[..., i] for i, (where, _, _) in enumerate(ends) if excited[i]}
+    if "deep" in read:          # the lower reading of the two low bands (NaN: vanished)
+        read["low"] = np.fmin(read.get("low", np.nan), read.pop("deep"))
+    for where, slope in (("low", s_low), ("high", s_high)):
+        if where in read:
+            orders[where] = read[where]
+            out[where] = 2.0 * read[where] + slope
     return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
 
 

@@ -241,7 +241,7 @@ def test_far_responses_equal_the_reference_paths(model, coherence):
     an output's largest value in the band (an output that vanishes is round-off in every
     form). Below the dynamics (~1e-3 Hz) the residues cancel further (the two modal paths
     and the solve differ by up to 2e-7 there, in every pairing): rtol 1e-6."""
-    from randvib.divergence import _far_grids, _far_responses
+    from randvib.divergence import _TRUST, _far_grids, _far_responses
 
     car = rv.vehicles.MODELS[model]()
     road, coh = rv.road.ISO8608("C"), COHERENCES[coherence]
@@ -250,20 +250,25 @@ def test_far_responses_equal_the_reference_paths(model, coherence):
     maps = car.real_modal_form(labels)
     bands = _far_grids(np.sqrt(np.abs(maps.c0)).ravel() / (2 * np.pi), 20.0,
                        car.wheel_positions)
-    for f, low in zip(bands, (True, False), strict=True):
+    for f, band in zip(bands, ("low", "high", "deep"), strict=True):
         L = rv.road.excitation(road, f, 20.0, car.wheel_positions, coherence=coh).factor
         H = rv.vehicle.frf(car, f, labels, method="reference").H          # (nf, p, N)
         G_road = np.sum(np.abs(L) ** 2, axis=(0, 1)) / L.shape[0]
         solve = (np.sum(np.abs(np.einsum("fpj,jtf->ptf", H, L)) ** 2, axis=1),
                  np.sum(np.abs(H) ** 2, axis=2).T * G_road)
-        got_road, *got, floor = _far_responses(maps, f, L)
+        got_road, *got, rounding = _far_responses(maps, f, L)
         np.testing.assert_allclose(got_road, G_road, rtol=1e-12)
         # the rounding floor bounds the PSD (|H_pj| <= the sum of its terms' magnitudes)
-        assert np.all(floor[0] >= got[0][0] * (1 - 1e-12))
+        assert np.all(rounding[0] >= got[0][0] * (1 - 1e-12))
+        # three decades further down only what the check reads there: far above rounding
+        read = got[0][0] > _TRUST * rounding[0] if band == "deep" else True
         for want, rtol in ((_far_by_evaluator(maps, f, L), 1e-9), (solve, 1e-7)):
             floor = 1e-12 * np.maximum(*(w.max(axis=1, keepdims=True) for w in want))
             for g, w in zip(got, want, strict=True):
-                _assert_close(g[0], w, 1e-6 if low else rtol, floor)
+                _assert_close(np.where(read, g[0], w), w, 1e-6 if band != "high" else rtol,
+                              floor)
+        if band == "deep":       # (and something is read there: strokes, tire forces)
+            assert np.mean(read) >= 0.1
 
 
 def test_far_responses_of_a_batch_are_those_of_each_design_alone():
@@ -278,7 +283,7 @@ def test_far_responses_of_a_batch_are_those_of_each_design_alone():
     stacked = type(single[0])(*(np.concatenate([getattr(m, k) for m in single])
                                 for k in ("Q", "c0", "c1", "G")))
     fn = np.sqrt(np.abs(stacked.c0)).ravel() / (2 * np.pi)
-    f = np.concatenate(_far_grids(fn, 20.0, cars[0].wheel_positions))
+    f = np.sort(np.concatenate(_far_grids(fn, 20.0, cars[0].wheel_positions)))
     L = rv.road.excitation(rv.road.ISO8608("C"), f, 20.0, cars[0].wheel_positions).factor
     batch = _far_responses(stacked, f, L)
     for b, maps in enumerate(single):
@@ -337,3 +342,45 @@ def test_divergence_entries_share_the_checks_tolerance(where, exponent, order, d
     from randvib.spectra import Divergence
 
     assert Divergence("r", where, exponent).diverges(order) is diverges
+
+
+def _far_below(car, road, coherence, speed, label, f):
+    """``G_y / G_road`` at ``f`` [Hz] by stacked LAPACK solves (the reference FRF) times the
+    road factor: independent of the modal form and of the far bands."""
+    H = car.frf(f, [label], method="reference").H                      # (nf, 1, N)
+    L = rv.road.excitation(road, f, speed, car.wheel_positions, coherence=coherence).factor
+    G_y = np.sum(np.abs(np.einsum("fpj,jtf->ptf", H, L)) ** 2, axis=1)[0]
+    return G_y / (np.sum(np.abs(L) ** 2, axis=(0, 1)) / L.shape[0])
+
+
+@pytest.mark.parametrize("speed", [0.3, 1.0, 3.0, 10.0, 40.0])
+@pytest.mark.parametrize("model, label, infinite", [
+    ("passenger_car", "stroke.FL", True),      # front track 1.522 m, rear 1.510 m
+    ("passenger_car", "tire.RR.force", True),
+    ("full_car", "stroke.FL", False)])          # equal tracks
+def test_a_warp_of_tracks_of_unequal_widths_is_seen_at_every_speed(model, label, infinite,
+                                                                   speed):
+    """Reproduction (review): on independent tracks, front and rear tracks of different
+    widths make the body twist under a long wave on one track, so a stroke follows the road
+    height itself (order 0) below ~3e-4 cycles/m and its velocity above: an infinite
+    variance on an ISO 8608 road without n_min. The far band a decade below the dynamics
+    saw only the velocity at 0.3-3 m/s (finite there, infinite from 10 m/s). The reference
+    solves confirm the order far below: ``G_y / G_road`` is a constant (5.5e-6 for the
+    stroke, far above rounding) from 1e-10 to 1e-9 Hz, and falls as ``f²`` on the car with
+    equal tracks."""
+    car = rv.vehicles.MODELS[model]()
+    road, coh = rv.road.ISO8608("C"), rv.road.Uncorrelated()
+    ratio = _far_below(car, road, coh, speed, label, np.array([1e-10, 1e-9]))
+    if infinite:
+        assert ratio[0] > 1e-8
+        np.testing.assert_allclose(ratio[1], ratio[0], rtol=1e-3)
+    else:
+        np.testing.assert_allclose(ratio[1] / ratio[0], 100.0, rtol=1e-3)
+    f = np.geomspace(1e-4, 100.0, 3000)        # (the default grid starts too high at 0.3 m/s)
+    res = rv.analyze(car, road, speed, f, coherence=coh, outputs=[label])
+    if infinite:
+        with pytest.warns(InfiniteVarianceWarning, match=rf"{label}: infinite variance .* "
+                                                         r"band-limit the road \(n_min\)"):
+            assert np.isinf(res.rms(label))
+    else:
+        assert np.isfinite(res.rms(label))

@@ -100,6 +100,10 @@ class Coherence:
     is_complex = False
     #: The default of :attr:`same_track` [m] (round-off for models continuous at 0).
     default_same_track: ClassVar[float] = 1e-6
+    #: ``gamma`` is 0 or 1 at every ``n``: the road factor mixes the tracks exactly down to
+    #: 0 Hz (models tending to 1 at long wavelengths lose their ``1 - gamma²`` to rounding
+    #: there, and a far-below reading of the response would see that rounding).
+    exact_mixing: ClassVar[bool] = False
 
     def _set_same_track(self, same_track: float | None) -> None:
         if same_track is not None:
@@ -151,6 +155,8 @@ class FullyCorrelated(Coherence):
     [1.0, 1.0, 1.0]
     """
 
+    exact_mixing: ClassVar[bool] = True
+
     def __init__(self, *, same_track: float | None = None):
         self._set_same_track(same_track)
 
@@ -177,6 +183,8 @@ class Uncorrelated(Coherence):
     """
 
     default_same_track: ClassVar[float] = 0.05
+
+    exact_mixing: ClassVar[bool] = True
 
     def __init__(self, *, same_track: float | None = None):
         self._set_same_track(same_track)
