@@ -66,7 +66,9 @@ HOW = [
     "design after design in one cache-resident work array of one design.",
     "* **Divergence check** (`randvib/divergence.py`): which variances are infinite is read "
     "off the modal form's FRF on 20 far frequencies (5 at each end of a decade below and "
-    "of one above the dynamics: the points the slope is read from), as one real product "
+    "of one above the dynamics: the points the slope is read from; 30 on one profile or "
+    "on fully correlated or independent tracks, whose low end is read again three decades "
+    "further down), as one real product "
     "over the basis `s^i / det_k(s)`, on far grids snapped to quarter decades so that a "
     "sweep's designs share their cached excitations (against the main evaluator: rtol 1e-9 "
     "above the dynamics, 1e-6 below them, where the modal residues cancel in every form).",

@@ -56,10 +56,12 @@ _ENDS = _POINTS // 3    # ... of which only the first and last 5 are evaluated
 #: the low end's order is the lower of the two bands' readings (a sum of powers of f only
 #: flattens towards 0 Hz; the deeper band may vanish into rounding, never gain a term).
 _DEEP = 3.0
-#: ... where a reading counts only above this multiple of the rounding floor: that far
-#: down the modal residues' own rounding (eps times the eigenvectors' conditioning) shows
-#: (measured against stacked solves: up to 12 % apart below 4e10 eps² floor, within 1e-6
-#: above 1e12; a genuine lower order, the stroke of the tracks of unequal widths, at 1e26)
+#: ... where a reading counts only above this multiple of the rounding floor times the
+#: square of the design's pole spread ``max |lambda| / min |lambda|``: that far down the
+#: rounding of the modal residues and of the slow poles shows (library vehicles, spread
+#: 6-12: up to 12 % apart from stacked solves below 4e10 eps² floor, within 1e-6 above
+#: 1e12; a half car with 100 times its damping, spread 4e4: pure rounding at 3e14; a
+#: genuine lower order, the stroke of tracks of unequal widths, at 1e25)
 _TRUST = 1e12 * np.finfo(float).eps ** 2
 
 
@@ -292,7 +294,9 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     vanishes = (y_band <= _ZERO * reference.reshape(B, p, nb, 2 * k).sum(axis=-1)) \
         | (y_band <= _NOISE * floor_band)
     if ends[0][0] == "deep":                 # (read there only far above the rounding)
-        vanishes[..., 0] |= y_band[..., 0] <= _TRUST * floor_band[..., 0]
+        spread = _pole_spread(maps.c0, maps.c1)[:, None]
+        with np.errstate(over="ignore", invalid="ignore"):
+            vanishes[..., 0] |= ~(y_band[..., 0] > _TRUST * spread * spread * floor_band[..., 0])
     k_order = np.where(vanishes, np.nan, k_order)
     excited = np.all(G_road.reshape(nb, 2 * k) > 0, axis=-1)
     read = {where: k_order[..., i] for i, (where, _, _) in enumerate(ends) if excited[i]}
@@ -303,6 +307,17 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
             orders[where] = read[where]
             out[where] = 2.0 * read[where] + slope
     return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
+
+
+def _pole_spread(c0: np.ndarray, c1: np.ndarray) -> np.ndarray:
+    """``max |lambda| / min |lambda|`` of each design's eigenvalues (B,), from its blocks
+    ``s² + c1 s + c0`` (B, n): ``sqrt(c0)`` for a complex pair, the two real roots'
+    magnitudes for an overdamped block; inf with a zero eigenvalue (a rigid-body mode)."""
+    disc = np.sqrt(np.maximum(c1 * c1 - 4.0 * c0, 0.0))
+    big = np.maximum(0.5 * (np.abs(c1) + disc), np.sqrt(np.abs(c0)))   # the larger root
+    with np.errstate(divide="ignore", invalid="ignore"):
+        small = np.abs(c0) / big                             # the product of the roots is c0
+        return np.where(small.min(axis=1) > 0, big.max(axis=1) / small.min(axis=1), np.inf)
 
 
 def _end_reason(label, where, order, slope, exponent, moment: float = 0.0) -> str:

@@ -384,3 +384,65 @@ def test_a_warp_of_tracks_of_unequal_widths_is_seen_at_every_speed(model, label,
             assert np.isinf(res.rms(label))
     else:
         assert np.isfinite(res.rms(label))
+
+
+@pytest.mark.parametrize("speed", [0.3, 1.0, 20.0])
+def test_the_lower_of_the_two_low_readings_is_kept(speed):
+    """A soft-sprung half car's pitch follows the road's slope (order 1: ``G_y / G_road``
+    grows 100-fold a decade in the reference solves) while the deep band loses it to
+    rounding: the near band's reading stands, and on a ``w = 3`` road (``s = -3``) the
+    exponent ``2 - 3 = -1`` makes the variance infinite."""
+    car = rv.vehicles.half_car(ksf=100.0, ksr=100.0)
+    road = rv.road.PowerLaw(2.56e-4, 3.0, 0.1)
+    ratio = _far_below(car, road, None, speed, "body.pitch", np.array([1e-9, 1e-8, 1e-7]))
+    np.testing.assert_allclose(ratio[1:] / ratio[:-1], 100.0, rtol=1e-6)
+    from randvib.divergence import response_divergences
+
+    found = response_divergences(car, road, None, speed, ["body.pitch"])
+    assert found["body.pitch"].where == "low"
+    np.testing.assert_allclose(found["body.pitch"].exponent, -1.0, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("damping", [3e3, 1e5, 3e5, 1e6])
+def test_heavily_damped_designs_raise_no_false_alarm_far_below(damping):
+    """Review reproduction: with 100 to 300 times the suspension damping the half car's
+    eigenvalues lie 4e3-4e5 apart, and three decades below the dynamics the modal residues'
+    rounding (flat in ``f``, like a term that follows the road height) stood 3e14 eps²
+    above the rounding floor. A half car follows a single profile with its two rigid-body
+    DOFs, so its strokes vanish towards 0 Hz: finite variances for any damping. The trust
+    threshold there scales with the square of the pole spread (checked against numpy's
+    eigenvalues of the state matrix)."""
+    from randvib.divergence import _pole_spread, response_divergences
+
+    car = rv.vehicles.half_car(csf=damping, csr=damping)
+    n = car.n_dof
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(car.M, car.K), -np.linalg.solve(car.M, car.C)]])
+    lam = np.abs(np.linalg.eigvals(A))
+    maps = car.real_modal_form(["stroke.F", "stroke.R"])
+    np.testing.assert_allclose(_pole_spread(maps.c0, maps.c1), lam.max() / lam.min(),
+                               rtol=1e-8)
+    assert response_divergences(car, rv.road.ISO8608("C"), None, 20.0,
+                                ["stroke.F", "stroke.R"]) == {}
+
+
+@pytest.mark.parametrize("coherence, deep", [(None, True), (rv.road.FullyCorrelated(), True),
+                                             (rv.road.Uncorrelated(), True),
+                                             (rv.road.Isotropic(), False),
+                                             (rv.road.RationalCoherence(1.0, 2.0), False)])
+def test_the_deep_band_is_read_only_where_the_road_factor_is_exact(coherence, deep,
+                                                                   monkeypatch):
+    """Partially coherent models tend to 1 at long wavelengths and lose ``1 - gamma²`` to
+    rounding three decades below the dynamics: their low end is read in the near band
+    only (30 far frequencies with the deep band, 20 without)."""
+    import importlib
+
+    dv = importlib.import_module("randvib.divergence")
+    grids = []
+    real = dv.excitation
+    monkeypatch.setattr(dv, "excitation", lambda road, f, *a, **k: grids.append(f) or
+                        real(road, f, *a, **k))
+    car = rv.vehicles.full_car()
+    dv.end_behaviour(car.real_modal_form(["body.accel"]), rv.road.ISO8608("C"), coherence,
+                     20.0, car.wheel_positions)
+    assert [g.size for g in grids] == [30 if deep else 20]
