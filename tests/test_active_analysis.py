@@ -64,6 +64,31 @@ def test_zero_gain_reproduces_the_passive_divergences():
     assert {"body.disp", "tire.W.force"} <= set(vehicle_part)
 
 
+@pytest.mark.parametrize("speed", [0.3, 3.0, 20.0])
+@pytest.mark.parametrize("coherence", [None, rv.road.Uncorrelated(), rv.road.Isotropic()],
+                         ids=["one profile", "uncorrelated", "isotropic"])
+@pytest.mark.parametrize("model", ["passenger_car", "full_car"])
+def test_zero_gain_has_the_passive_verdicts_far_below(model, coherence, speed):
+    """The closed loop's own check (its FRF by solves, not the modal form) reaches the
+    passive verdicts, the warp of the passenger car's tracks of unequal widths on
+    independent tracks included (its strokes and tire forces infinite at every speed: the
+    low end read again three decades further down)."""
+    car = getattr(rv.vehicles, model)()
+    road = rv.road.ISO8608("C")
+    labels = [s for s in car.outputs.labels if s.startswith(("stroke.", "tire.", "body."))]
+    from randvib.divergence import response_divergences
+
+    passive = response_divergences(car, road, coherence, speed, labels)
+    active = rv.active.closed_loop_divergences(zero_loop(car, False), road, coherence,
+                                               speed, labels)
+    assert sorted(active) == sorted(passive)
+    for label, d in passive.items():
+        assert active[label].where == d.where
+        np.testing.assert_allclose(active[label].exponent, d.exponent, rtol=0, atol=1e-6)
+    if model == "passenger_car" and isinstance(coherence, rv.road.Uncorrelated):
+        assert {"stroke.FL", "tire.RR.force"} <= set(active)
+
+
 def test_skyhook_spectrum_against_the_closed_form():
     """G_y = |H|² G(f) for one wheel, H the closed-form skyhook body acceleration."""
     car = rv.vehicles.quarter_car()

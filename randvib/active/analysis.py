@@ -5,7 +5,10 @@ the FRF of a :class:`~randvib.active.closed_loop.ClosedLoop`. Which variances ar
 theory is decided as for a passive vehicle: where the road has no band limit, the exact
 response a decade beyond the closed-loop dynamics gives the exponent ``e`` of ``G_y ~ f^e``;
 the variance diverges at high frequency when ``e >= -1`` and at low frequency when
-``e <= -1``. A closed-loop pole on the imaginary axis makes every output infinite (a
+``e <= -1``; on one profile or on fully correlated or independent tracks the low end is
+read again three decades further down, the lower order kept (as for a passive vehicle:
+tracks of slightly different widths hand the low end to a lower order only there). A
+closed-loop pole on the imaginary axis makes every output infinite (a
 conservative rule: whether the road excites the pole and an output observes it is not
 checked, unlike for a passive vehicle).
 """
@@ -16,7 +19,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid, check_speed
 from ..analysis import Analysis, default_f_max, default_frequency_grid
-from ..divergence import check_input_coverage
+from ..divergence import _DEEP, check_input_coverage
 from ..road.coherence import FullyCorrelated
 from ..road.excitation import excitation
 from ..road.psd import RoadPSD
@@ -28,6 +31,9 @@ __all__ = ["analyze_closed_loop", "closed_loop_divergences"]
 
 _POINTS = 17                # points per far band (a decade)
 _ZERO = 1e-14               # far PSD below this share of the independent-input one: vanishes
+#: ... and in the deep low band below this share (what is read there lies far above the
+#: solves' rounding: the stroke of tracks of unequal widths at 5e-6)
+_ZERO_DEEP = 1e-10
 
 
 def analyze_closed_loop(loop, road: RoadPSD, speed: float = 20.0, f=None, *, coherence=None,
@@ -121,7 +127,8 @@ def _far_bands(loop, speed: float) -> dict[str, np.ndarray]:
     scale = max(float(np.ptp(xs)), float(np.ptp(ys)), 0.1)
     f_lo = 0.01 * min(float(fn.min()) if fn.size else 1.0, speed / scale)
     f_hi = 20.0 * (float(fn.max()) if fn.size else 1.0)
-    return {"low": np.geomspace(f_lo / 10.0, f_lo, _POINTS),
+    low = np.geomspace(f_lo / 10.0, f_lo, _POINTS)
+    return {"deep": low * 10.0 ** -_DEEP, "low": low,
             "high": np.geomspace(f_hi, 10.0 * f_hi, _POINTS)}
 
 
@@ -162,10 +169,13 @@ def closed_loop_divergences(loop, road, coherence, speed: float,
     """
     labels = list(labels)
     out: dict[str, Divergence] = {}
-    slopes = dict(zip(("low", "high"), road.tail_slopes(), strict=True))
+    slope_low, slope_high = road.tail_slopes()
+    slopes = {"deep": slope_low, "low": slope_low, "high": slope_high}
+    exact = coherence is None or getattr(coherence, "exact_mixing", False)
+    read = {}                  # band -> (effective order k, vanishes), each (p,)
     for where, f in _far_bands(loop, speed).items():
         s = slopes[where]
-        if s is None or not np.isfinite(s):
+        if s is None or not np.isfinite(s) or (where == "deep" and not exact):
             continue
         L = excitation(road, f, speed, loop.wheel_positions, coherence=coherence).factor
         if L is None:          # (the road excitation is always stored factored)
@@ -176,9 +186,18 @@ def closed_loop_divergences(loop, road, coherence, speed: float,
         H = loop.frf(f, labels).H                                        # (nf, p, N)
         G_y = np.sum(np.abs(np.einsum("fpj,jrf->prf", H, L)) ** 2, axis=1)
         reference = np.sum(np.abs(H) ** 2, axis=2).T * G_road            # independent inputs
-        vanishes = G_y.mean(axis=-1) <= _ZERO * reference.mean(axis=-1)
+        zero = _ZERO_DEEP if where == "deep" else _ZERO
+        vanishes = G_y.mean(axis=-1) <= zero * reference.mean(axis=-1)
         k = (_slope(f, G_y) - _slope(f, G_road)) / 2.0
-        k = np.where(np.abs(k - np.round(k)) < 0.1, np.round(k), k)
+        read[where] = (np.where(np.abs(k - np.round(k)) < 0.1, np.round(k), k), vanishes)
+    if "deep" in read:         # the lower reading of the two low bands
+        k_deep, gone = read.pop("deep")
+        if "low" in read:
+            k_low, vanishes = read["low"]
+            lower = ~gone & (vanishes | (k_deep < k_low))
+            read["low"] = (np.where(lower, k_deep, k_low), vanishes & gone)
+    for where, (k, vanishes) in read.items():
+        s = slopes[where]
         exponent = 2.0 * k + s
         diverging = (exponent + order >= -1.0 - 1e-9) if where == "high" else \
             (exponent + order <= -1.0 + 1e-9)
