@@ -55,7 +55,7 @@ _ENDS = _POINTS // 3    # ... of which only the first and last 5 are evaluated
 #: tracks: a stroke follows the road height below ~3e-4 cycles/m, its velocity above), so
 #: the low end's order is the lower of the two bands' readings (a sum of powers of f only
 #: flattens towards 0 Hz; the deeper band may vanish into rounding, never gain a term).
-_DEEP = 3.0
+DEEP_DECADES = 3.0
 #: ... where a reading counts only above this multiple of the rounding floor times the
 #: square of the design's pole spread ``max |lambda| / min |lambda|``: that far down the
 #: rounding of the modal residues and of the slow poles shows (library vehicles, spread
@@ -68,7 +68,7 @@ _TRUST = 1e12 * np.finfo(float).eps ** 2
 def _far_grids(fn: np.ndarray, speed: float,
                wheel_positions) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The far bands [Hz], (10,) each: a decade below ``f_lo``, a decade above ``f_hi`` and
-    a decade :data:`_DEEP` decades below the first, each the first and last ``_ENDS``
+    a decade :data:`DEEP_DECADES` decades below the first, each the first and last ``_ENDS``
     points of a ``_POINTS``-point log grid (the slope is read off the means of these two
     ends; the points between them are not evaluated)."""
     fn = fn[np.isfinite(fn) & (fn > 0)]
@@ -85,7 +85,7 @@ def _far_grids(fn: np.ndarray, speed: float,
     decade = np.linspace(-np.log(10.0), 0.0, _POINTS)
     decade = np.concatenate([decade[:_ENDS], decade[-_ENDS:]])
     low = np.exp(np.log(f_lo) + decade)
-    return low, np.exp(np.log(10.0 * f_hi) + decade), low * 10.0 ** -_DEEP
+    return low, np.exp(np.log(10.0 * f_hi) + decade), low * 10.0 ** -DEEP_DECADES
 
 
 def _order(measured: np.ndarray) -> np.ndarray:

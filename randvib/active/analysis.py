@@ -19,7 +19,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid, check_speed
 from ..analysis import Analysis, default_f_max, default_frequency_grid
-from ..divergence import _DEEP, check_input_coverage
+from ..divergence import DEEP_DECADES, check_input_coverage
 from ..road.coherence import FullyCorrelated
 from ..road.excitation import excitation
 from ..road.psd import RoadPSD
@@ -128,7 +128,7 @@ def _far_bands(loop, speed: float) -> dict[str, np.ndarray]:
     f_lo = 0.01 * min(float(fn.min()) if fn.size else 1.0, speed / scale)
     f_hi = 20.0 * (float(fn.max()) if fn.size else 1.0)
     low = np.geomspace(f_lo / 10.0, f_lo, _POINTS)
-    return {"deep": low * 10.0 ** -_DEEP, "low": low,
+    return {"deep": low * 10.0 ** -DEEP_DECADES, "low": low,
             "high": np.geomspace(f_hi, 10.0 * f_hi, _POINTS)}
 
 
