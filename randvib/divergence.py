@@ -36,7 +36,8 @@ from .spectra import Divergence
 from .vehicle.frf import UNDAMPED
 from .warnings import VarianceTruncationWarning, warn
 
-__all__ = ["EndBehaviour", "check_input_coverage", "divergent_outputs", "end_behaviour",
+__all__ = ["DEEP_DECADES", "EndBehaviour", "check_input_coverage", "divergent_outputs",
+           "effective_order", "end_behaviour", "reads_deep_band",
            "response_divergences"]
 
 _EXCITED = 1e-12        # relative size below which a residue cancels
@@ -88,12 +89,44 @@ def _far_grids(fn: np.ndarray, speed: float,
     return low, np.exp(np.log(10.0 * f_hi) + decade), low * 10.0 ** -DEEP_DECADES
 
 
-def _order(measured: np.ndarray) -> np.ndarray:
-    """The effective FRF order ``k`` from ``2k``: snapped to an integer within 0.1 (the
-    asymptotic regime is only approached), fractional orders (coherence) kept."""
+def effective_order(measured: np.ndarray) -> np.ndarray:
+    """The effective FRF order ``k`` from a measured ``2k`` (the log-log slope of a far
+    response PSD less that of the road): snapped to an integer within 0.1 (the asymptotic
+    regime is only approached), fractional orders (coherence) kept.
+
+    Parameters
+    ----------
+    measured : numpy.ndarray
+        ``2k`` [dimensionless].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``k`` [dimensionless], the shape of ``measured``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> effective_order(np.array([1.9, 2.3, -4.05])).tolist()
+    [1.0, 1.15, -2.0]
+    """
     k = measured / 2.0
     snapped = np.round(k)
     return np.where(np.abs(k - snapped) < 0.1, snapped, k)
+
+
+def reads_deep_band(coherence) -> bool:
+    """Whether the low end is read again :data:`DEEP_DECADES` decades further down: on one
+    profile (``coherence`` None) or tracks fully correlated or independent
+    (``Coherence.exact_mixing``), where the road factor stays exact that far down.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> [reads_deep_band(c) for c in (None, rv.road.Uncorrelated(), rv.road.Isotropic())]
+    [True, True, False]
+    """
+    return coherence is None or bool(getattr(coherence, "exact_mixing", False))
 
 
 class EndBehaviour:
@@ -267,12 +300,10 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     out = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
     orders = {"low": np.full((B, p), np.nan), "high": np.full((B, p), np.nan)}
     low, high, deep = _far_grids(fn, speed, wheel_positions)
-    # the deeper low band where the road factor is exact there (one profile, or tracks
-    # fully correlated or independent: Coherence.exact_mixing)
-    exact = coherence is None or getattr(coherence, "exact_mixing", False)
+    deep_too = reads_deep_band(coherence)
     ends = [(where, slope, f) for where, slope, f in zip(       # (increasing f)
         ("deep", "low", "high"), (s_low, s_low, s_high), (deep, low, high), strict=True)
-        if slope is not None and np.isfinite(slope) and (where != "deep" or exact)]
+        if slope is not None and np.isfinite(slope) and (where != "deep" or deep_too)]
     if not ends:
         return EndBehaviour(out["low"], out["high"], orders, {"low": s_low, "high": s_high})
     f_all = np.concatenate([f for _, _, f in ends])
@@ -287,7 +318,7 @@ def end_behaviour(maps, road, coherence, speed: float, wheel_positions) -> EndBe
     span = (log_f[:, 1] - log_f[:, 0]) / k            # mean log f of the top end less the bottom's
     with np.errstate(divide="ignore", invalid="ignore"):
         # log-log slopes between the ends' means (k cancels), the road's taken off
-        k_order = _order((np.log(y[..., 1] / y[..., 0])
+        k_order = effective_order((np.log(y[..., 1] / y[..., 0])
                           - np.log(road_sums[:, 1] / road_sums[:, 0])) / span)
     y_band = y.sum(axis=-1)
     floor_band = floor.reshape(B, p, nb, 2 * k).sum(axis=-1)

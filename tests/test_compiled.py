@@ -196,12 +196,9 @@ def test_run_scan_compiled_without_numba_names_the_parameter(monkeypatch):
     scan = importlib.import_module("randvib.timedomain.scan")
     monkeypatch.setattr(scan, "available", lambda: False)
     car = rv.vehicles.full_car()
-    rec = newmark_module().newmark_recurrence(car.M, car.C, car.K, DT)
+    nm = importlib.import_module("randvib.timedomain.newmark")   # (not the function)
+    rec = nm.newmark_recurrence(car.M, car.C, car.K, DT)
     plan = scan.scan_plan(rec.A, rec.B1, rec.B0)
     with pytest.raises(ImportError, match=r"compiled=True: .*pip install \"randvib\[fast\]\""):
         scan.run_scan(plan, np.zeros((100, car.n_dof)), np.zeros(2 * car.n_dof),
                       compiled=True)
-
-
-def newmark_module():
-    return importlib.import_module("randvib.timedomain.newmark")   # (not the function)

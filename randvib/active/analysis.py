@@ -19,7 +19,7 @@ import numpy as np
 
 from .._validate import as_frequency_grid, check_speed
 from ..analysis import Analysis, default_f_max, default_frequency_grid
-from ..divergence import DEEP_DECADES, check_input_coverage
+from ..divergence import DEEP_DECADES, check_input_coverage, effective_order, reads_deep_band
 from ..road.coherence import FullyCorrelated
 from ..road.excitation import excitation
 from ..road.psd import RoadPSD
@@ -171,11 +171,11 @@ def closed_loop_divergences(loop, road, coherence, speed: float,
     out: dict[str, Divergence] = {}
     slope_low, slope_high = road.tail_slopes()
     slopes = {"deep": slope_low, "low": slope_low, "high": slope_high}
-    exact = coherence is None or getattr(coherence, "exact_mixing", False)
-    read = {}                  # band -> (effective order k, vanishes), each (p,)
+    deep_too = reads_deep_band(coherence)
+    read = {}                  # band -> effective order k (p,), NaN where the PSD vanishes
     for where, f in _far_bands(loop, speed).items():
         s = slopes[where]
-        if s is None or not np.isfinite(s) or (where == "deep" and not exact):
+        if s is None or not np.isfinite(s) or (where == "deep" and not deep_too):
             continue
         L = excitation(road, f, speed, loop.wheel_positions, coherence=coherence).factor
         if L is None:          # (the road excitation is always stored factored)
@@ -188,22 +188,19 @@ def closed_loop_divergences(loop, road, coherence, speed: float,
         reference = np.sum(np.abs(H) ** 2, axis=2).T * G_road            # independent inputs
         zero = _ZERO_DEEP if where == "deep" else _ZERO
         vanishes = G_y.mean(axis=-1) <= zero * reference.mean(axis=-1)
-        k = (_slope(f, G_y) - _slope(f, G_road)) / 2.0
-        read[where] = (np.where(np.abs(k - np.round(k)) < 0.1, np.round(k), k), vanishes)
-    if "deep" in read:         # the lower reading of the two low bands
-        k_deep, gone = read.pop("deep")
-        if "low" in read:
-            k_low, vanishes = read["low"]
-            lower = ~gone & (vanishes | (k_deep < k_low))
-            read["low"] = (np.where(lower, k_deep, k_low), vanishes & gone)
-    for where, (k, vanishes) in read.items():
+        read[where] = np.where(vanishes, np.nan,
+                               effective_order(_slope(f, G_y) - _slope(f, G_road)))
+    if "deep" in read:         # the lower reading of the two low bands (NaN: vanished)
+        read["low"] = np.fmin(read.get("low", np.nan), read.pop("deep"))
+    for where, k in read.items():
         s = slopes[where]
         exponent = 2.0 * k + s
-        diverging = (exponent + order >= -1.0 - 1e-9) if where == "high" else \
-            (exponent + order <= -1.0 + 1e-9)
+        with np.errstate(invalid="ignore"):                   # (NaN: the output vanishes)
+            diverging = (exponent + order >= -1.0 - 1e-9) if where == "high" else \
+                (exponent + order <= -1.0 + 1e-9)
         what = "infinite variance" if order == 0 else \
             f"infinite spectral moment lambda_{order:g}"
-        for row in np.flatnonzero(diverging & ~vanishes):
+        for row in np.flatnonzero(diverging):
             label = labels[row]
             out[label] = Divergence(
                 f"{label}: {what} — the road PSD (~ n^{s:.3g}) has no "
