@@ -120,6 +120,16 @@ def reads_deep_band(coherence) -> bool:
     profile (``coherence`` None) or tracks fully correlated or independent
     (``Coherence.exact_mixing``), where the road factor stays exact that far down.
 
+    Parameters
+    ----------
+    coherence : Coherence or None
+        The coherence between the tracks (None: one profile).
+
+    Returns
+    -------
+    bool
+        True where the deep band is read.
+
     Examples
     --------
     >>> import randvib as rv
