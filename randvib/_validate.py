@@ -51,15 +51,17 @@ def check_nonnegative(name: str, value) -> float:
     return v
 
 
-def check_finite_array(name: str, value, *, ndim: int | None = None, dtype=float) -> np.ndarray:
-    """Return ``value`` as an array; raise ``ValueError`` on NaN/inf or a wrong rank."""
+def check_finite_array(name: str, value, *, ndim: int | None = None, dtype=float,
+                       finite: bool = True) -> np.ndarray:
+    """Return ``value`` as an array; raise ``ValueError`` on NaN/inf (unless ``finite`` is
+    False: the caller checks them itself) or a wrong rank."""
     try:
         arr = np.asarray(value, dtype=dtype)
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{name}: must be numeric, got {value!r}") from exc
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name}: must be {ndim}-dimensional, got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
+    if finite and not np.all(np.isfinite(arr)):
         bad = np.flatnonzero(~np.isfinite(arr.ravel()))
         raise ValueError(
             f"{name}: contains NaN or infinite values (first at flat index {bad[0]})"

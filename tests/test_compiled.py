@@ -118,17 +118,47 @@ def test_newmark_compiled_equals_the_reference_loop(case, steps, accelerations):
 @needs_numba
 @pytest.mark.parametrize("method, runs_kernel", [("auto", False), ("compiled", True),
                                                  ("filter", False)])
-def test_only_the_compiled_method_runs_the_kernel(method, runs_kernel, monkeypatch):
+@pytest.mark.parametrize("scheme, kernel_name", [("average", "pair_recursion_kernel"),
+                                                 ("linear", "recursion_kernel")])
+def test_only_the_compiled_method_runs_the_kernel(method, runs_kernel, scheme, kernel_name,
+                                                  monkeypatch):
     """The kernel is opt-in (Numba's start-up costs ~1 s a process): Numba installed or
-    not, ``auto`` and ``filter`` keep to numpy."""
+    not, ``auto`` and ``filter`` keep to numpy. Average acceleration (``B1 == B0``) runs
+    the kernel of load-row pairs, linear acceleration the plain recursion."""
     scan = importlib.import_module("randvib.timedomain.scan")
     calls = []
-    kernel = compiled.recursion_kernel()
-    monkeypatch.setattr(scan, "recursion_kernel",
-                        lambda: (lambda *a: calls.append(1) or kernel(*a)))
+    for name in ("recursion_kernel", "pair_recursion_kernel"):
+        kernel = getattr(compiled, name)()
+        monkeypatch.setattr(scan, name, lambda k=kernel, n=name: (
+            lambda *a: calls.append(n) or k(*a)))
     car = rv.vehicles.full_car()
-    newmark(car.M, car.C, car.K, _road_load(car, 20_000), DT, method=method)
-    assert bool(calls) == runs_kernel
+    newmark(car.M, car.C, car.K, _road_load(car, 20_000), DT, method=method, scheme=scheme)
+    assert set(calls) == ({kernel_name} if runs_kernel else set())
+
+
+@needs_numba
+@pytest.mark.parametrize("in_place", [False, True])
+def test_pair_kernel_equals_the_recurrence_of_summed_rows(in_place):
+    """``w_{i+1} = lam w_i + q_i + q_{i+1}`` against the recurrence stepped in numpy, over
+    two consecutive calls (the state carries over), written over ``q`` or apart; the rows
+    passed beside are copied unchanged."""
+    rng = np.random.default_rng(11)
+    q = rng.normal(size=(301, 4)) + 1j * rng.normal(size=(301, 4))
+    lam = np.array([0.99 * np.exp(0.05j), 0.5 + 0.5j, -0.3 + 0j, 1.0 + 0j])
+    w0 = rng.normal(size=4) + 1j * rng.normal(size=4)
+    want = np.empty((300, 4), complex)
+    w = w0.copy()
+    for i in range(300):
+        w = lam * w + q[i] + q[i + 1]
+        want[i] = w
+    kernel, state, q_in = compiled.pair_recursion_kernel(), w0.copy(), q.copy()
+    got = q_in[:300] if in_place else np.empty((300, 4), complex)
+    rows, beside = rng.normal(size=(300, 3)), np.zeros((300, 5))
+    kernel(q_in[:121], got[:120], lam, state, rows[:120], beside[:120, 2:])  # q_0 .. q_120
+    kernel(q_in[120:], got[120:], lam, state, rows[120:], beside[120:, 2:])  # q_120 .. q_300
+    np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-13 * np.abs(want).max())
+    np.testing.assert_allclose(state, want[-1], rtol=1e-13, atol=0)
+    assert (beside[:, 2:] == rows).all() and (beside[:, :2] == 0).all()
 
 
 def test_without_numba_compiled_is_an_import_error_and_auto_runs(monkeypatch):
@@ -143,14 +173,16 @@ def test_without_numba_compiled_is_an_import_error_and_auto_runs(monkeypatch):
     np.testing.assert_allclose(auto.a, ref.a, rtol=RTOL, atol=RTOL * np.abs(ref.a).max())
 
 
-def test_the_kernel_needs_numba(monkeypatch):
+@pytest.mark.parametrize("name", ["recursion_kernel", "pair_recursion_kernel"])
+def test_the_kernel_needs_numba(name, monkeypatch):
     monkeypatch.setattr(compiled, "available", lambda: False)
-    compiled.recursion_kernel.cache_clear()
+    getter = getattr(compiled, name)
+    getter.cache_clear()
     try:
         with pytest.raises(ImportError, match=r"needs Numba: pip install \"randvib\[fast\]\""):
-            compiled.recursion_kernel()
+            getter()
     finally:
-        compiled.recursion_kernel.cache_clear()       # (the next caller compiles afresh)
+        getter.cache_clear()       # (the next caller compiles afresh)
 
 
 @pytest.mark.parametrize("code, loads_numba", [

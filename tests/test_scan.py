@@ -16,7 +16,7 @@ import randvib as rv
 from randvib.timedomain import newmark
 from randvib.timedomain.compiled import available as compiled_available
 from randvib.timedomain.newmark import newmark_recurrence
-from randvib.timedomain.scan import GROWTH_MAX, run_scan, scan_plan
+from randvib.timedomain.scan import GROWTH_MAX, run_scan, run_scan_split, scan_plan
 
 RTOL = 1e-9
 DT = 1e-3
@@ -76,15 +76,23 @@ def test_scan_equals_the_reference_loop(case, length, compiled):
     n = car.n_dof
     x0 = np.concatenate([np.zeros(n) if u0 is None else u0, np.zeros(n) if v0 is None else v0])
     extra = (-rec.Minv @ np.hstack([car.K, car.C]), rec.Minv)     # a from equilibrium
-    fast = run_scan(scan_plan(rec.A, rec.B1, rec.B0, extra), p, x0, compiled=compiled)
+    plan_a = scan_plan(rec.A, rec.B1, rec.B0, extra)
+    fast = run_scan(plan_a, p, x0, compiled=compiled)
     ref = newmark(car.M, car.C, car.K, p, DT, scheme=scheme, u0=u0, v0=v0,
                   method="reference")
     for name, cols in (("u", slice(0, n)), ("v", slice(n, 2 * n)), ("a", slice(2 * n, None))):
         _agree(fast[:, cols], getattr(ref, name))
+    # the same outputs as arrays of their own, by one product each (as newmark takes them)
+    split = run_scan_split(plan_a, p, x0, (n, n, n), compiled=compiled)
+    for name, got in zip("uva", split, strict=True):
+        assert got.shape == (p.shape[0], n) and got.flags.c_contiguous
+        _agree(got, getattr(ref, name))
     lean = run_scan(plan, p, x0, compiled=compiled)               # no accelerations
     assert lean.shape == (p.shape[0], 2 * n)
     _agree(lean[:, :n], ref.u)
     _agree(lean[:, n:], ref.v)
+    u, v = run_scan_split(plan, p, x0, (1, 2 * n - 1), compiled=compiled)   # uneven groups
+    _agree(np.hstack([u, v]), lean)
 
 
 @pytest.mark.parametrize("case", ["full_car", "linear_acceleration", "initial_state"])
@@ -248,6 +256,45 @@ def test_bad_input(p, x0, match):
     rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
     with pytest.raises(ValueError, match=match):
         run_scan(scan_plan(rec.A, rec.B1, rec.B0), p, x0)
+
+
+@pytest.mark.parametrize("widths", [(), (1,), (1, 2), (0, 2), (-1, 3)])
+def test_widths_must_split_the_outputs(widths):
+    """The groups' widths are >= 1 and add up to the plan's outputs (2 here)."""
+    rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
+    with pytest.raises(ValueError, match=r"widths: expected column counts >= 1 summing to "
+                                         r"the plan's 2 outputs"):
+        run_scan_split(scan_plan(rec.A, rec.B1, rec.B0), np.zeros((10, 1)), np.zeros(2),
+                       widths)
+
+
+@pytest.mark.parametrize("row", ["0", "1", "chunk", "chunk+1", "last"])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+@pytest.mark.parametrize("compiled", [False, pytest.param(True, marks=pytest.mark.skipif(
+    not compiled_available(), reason="numba is not installed"))])
+def test_a_bad_load_anywhere_is_named(row, bad, compiled):
+    """The scan checks the loads chunk by chunk as it reads them (newmark leaves the check
+    to it): NaN or inf in any row, at the chunk boundaries too, is a ValueError naming the
+    loads and the first bad flat index, from run_scan and from newmark alike."""
+    import importlib
+
+    nm = importlib.import_module("randvib.timedomain.newmark")
+    car = rv.vehicles.full_car()
+    n = car.n_dof
+    p = _road_load(car, nm.SCAN_MIN_STEPS + 3000)
+    rec = newmark_recurrence(car.M, car.C, car.K, DT)
+    plan = scan_plan(rec.A, rec.B1, rec.B0)
+    chunk = plan.block * plan.nblk
+    i = {"0": 0, "1": 1, "chunk": chunk, "chunk+1": chunk + 1, "last": p.shape[0] - 1}[row]
+    p[i, 3] = bad
+    flat = i * n + 3
+    with pytest.raises(ValueError, match=rf"^p: contains NaN or infinite values \(first at "
+                                         rf"flat index {flat}\)"):
+        run_scan(plan, p, np.zeros(2 * n), compiled=compiled)
+    p[i, 5] = bad                                           # the first of two is named
+    with pytest.raises(ValueError, match=rf"^load: contains NaN or infinite values \(first "
+                                         rf"at flat index {flat}\)"):
+        newmark(car.M, car.C, car.K, p, DT, method="compiled" if compiled else "auto")
 
 
 def test_no_step_is_an_error():

@@ -3,7 +3,10 @@
 With Numba installed (``pip install "randvib[fast]"``), ``newmark(..., method="compiled")``
 (:func:`randvib.timedomain.newmark`, module :mod:`randvib.timedomain.scan`) runs its modal
 coordinates through this one compiled loop instead of the blocked scaled cumulative sums of
-numpy; the loads going in and the outputs coming out stay one real GEMM each. It is opt-in:
+numpy; the loads going in and the outputs coming out stay real GEMMs. With average
+acceleration (``B1 == B0``) the loop of :func:`pair_recursion_kernel` also sums the load
+rows ``p_i + p_{i+1}`` (in modal coordinates) and copies the loads beside the modal states
+for the accelerations' product, so neither is a pass of numpy's of its own. It is opt-in:
 Numba's start-up and the loading of the cached loop cost about 1 s once per process
 (measured here), more than the loop saves on one record of 10⁶ steps (0.05–0.1 s), so
 it pays for many long records in one process, not for one. The loop is the
@@ -22,7 +25,7 @@ import importlib.util
 
 import numpy as np
 
-__all__ = ["available", "modal_recursion", "recursion_kernel"]
+__all__ = ["available", "modal_recursion", "pair_recursion_kernel", "recursion_kernel"]
 
 INSTALL_HINT = 'the compiled kernel needs Numba: pip install "randvib[fast]" (or numba)'
 
@@ -50,6 +53,27 @@ def _recursion(r, out, lam, state):                       # pragma: no cover (co
         for q in range(k):
             state[q] = lam[q] * state[q] + r[i, q]
             out[i, q] = state[q]
+
+
+def _pair_recursion(q, out, lam, state, rows, rows_out):  # pragma: no cover (compiled)
+    steps, k = out.shape
+    width = rows.shape[1]
+    for i in range(steps):
+        for j in range(k):
+            state[j] = lam[j] * state[j] + (q[i, j] + q[i + 1, j])
+            out[i, j] = state[j]
+        for j in range(width):
+            rows_out[i, j] = rows[i, j]
+
+
+def _compile(fn):
+    """``fn`` compiled by Numba (cached on disk where Numba finds a writable location)."""
+    from numba import njit
+
+    try:
+        return njit(cache=True, nogil=True)(fn)
+    except RuntimeError:        # no writable cache location (Numba's "no locator available")
+        return njit(cache=False, nogil=True)(fn)   # compiled anew in each process
 
 
 @functools.cache
@@ -83,12 +107,48 @@ def recursion_kernel():
     """
     if not available():
         raise ImportError(INSTALL_HINT)
-    from numba import njit
+    return _compile(_recursion)
 
-    try:
-        return njit(cache=True, nogil=True)(_recursion)
-    except RuntimeError:        # no writable cache location (Numba's "no locator available")
-        return njit(cache=False, nogil=True)(_recursion)   # compiled anew in each process
+
+@functools.cache
+def pair_recursion_kernel():
+    """The compiled loop ``kernel(q, out, lam, state, rows, rows_out)`` of
+    ``w_{i+1} = lam w_i + q_i + q_{i+1}``: the modal input of a load ``p_{i+1} + p_i``
+    (average acceleration, where ``B1 == B0``) from the rows ``q_i`` of one product of the
+    loads themselves, without their sum as a series of its own.
+
+    ``q`` is (steps + 1, k) complex (rows ``q_0 .. q_steps``), ``out`` (steps, k) receives
+    ``w_1 .. w_steps`` and may be ``q[:steps]`` itself (row ``i`` is read before it is
+    overwritten) or have any row stride; ``lam`` and ``state`` as for
+    :func:`modal_recursion`. In the same pass the real (steps, width) ``rows`` are copied
+    to ``rows_out`` (e.g. the loads beside the modal states in one array, for one output
+    product of both; width 0 for none). Compiled as :func:`recursion_kernel` is.
+
+    Returns
+    -------
+    callable
+        ``kernel(q, out, lam, state, rows, rows_out)``.
+
+    Raises
+    ------
+    ImportError
+        If Numba is not installed.
+
+    Examples
+    --------
+    Equal inputs ``q_i = 1`` add 2 per step: from rest with ``lam = 1/2``, ``w`` runs
+    2, 3, 3.5 (``w_{i+1} = w_i / 2 + 2``), written over ``q`` itself:
+
+    >>> import numpy as np
+    >>> q = np.ones((4, 1), complex)
+    >>> state, none = np.zeros(1, complex), np.zeros((3, 0))
+    >>> pair_recursion_kernel()(q, q[:3], np.array([0.5 + 0j]), state, none, none)
+    >>> q[:3, 0].real.tolist(), state.real.tolist()
+    ([2.0, 3.0, 3.5], [3.5])
+    """
+    if not available():
+        raise ImportError(INSTALL_HINT)
+    return _compile(_pair_recursion)
 
 
 def modal_recursion(r: np.ndarray, lam: np.ndarray, state: np.ndarray,

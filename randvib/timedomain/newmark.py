@@ -23,11 +23,12 @@ that takes the first of these whose precision holds for the matrices:
 1. the modal blocked scan (:mod:`randvib.timedomain.scan`, records of at least
    :data:`SCAN_MIN_STEPS` steps, any size of model): in modal coordinates
    ``A = V diag(lam) V^-1``, blocks of steps as scaled cumulative sums, the loads in and
-   ``[u, v, a]`` out as one real GEMM each; taken when the eigenvalues decay slowly enough
-   over a block, ``|lam| <= 1``, ``V`` is well conditioned (not for defective modes) and
-   ``dt`` is not far below the slowest period. With ``method="compiled"`` (Numba, the
-   ``fast`` extra) the modal recursion itself runs as one compiled loop
-   (:mod:`randvib.timedomain.compiled`) instead of the blocked cumulative sums;
+   ``u``, ``v`` and ``a`` out as real GEMMs, into arrays of their own; taken when the
+   eigenvalues decay slowly enough over a block, ``|lam| <= 1``, ``V`` is well
+   conditioned (not for defective modes) and ``dt`` is not far below the slowest period.
+   With ``method="compiled"`` (Numba, the ``fast`` extra) the modal recursion itself runs
+   as one compiled loop (:mod:`randvib.timedomain.compiled`) instead of the blocked
+   cumulative sums;
 2. blocks of steps (:mod:`randvib.timedomain.blocked`, up to :data:`MAX_DOF` DOFs): within a
    block the states are exact superpositions of the block's loads and its starting state,
    so all blocks at once are three real GEMMs, and the starting states follow a recurrence
@@ -63,7 +64,7 @@ from ..warnings import NumericalStabilityWarning, warn
 from .blocked import MAX_DOF, block_plan, run_blocked
 from .compiled import INSTALL_HINT
 from .compiled import available as compiled_available
-from .scan import run_scan, scan_plan
+from .scan import run_scan_split, scan_plan
 from .sections import modal_sections, run_sections
 
 __all__ = ["NewmarkConstants", "NewmarkResult", "equilibrium_acceleration", "newmark",
@@ -78,9 +79,9 @@ SCAN_MIN_STEPS = 20_000
 @dataclass
 class NewmarkResult:
     """Displacements, velocities and accelerations, each (nt, n), at times ``t`` [s]
-    (``a`` is None when :func:`newmark` was asked not to compute it). They may be column
-    views of one (nt, 2n) or (nt, 3n) array (one output product fills them all; copy one to
-    keep it contiguous).
+    (``a`` is None when :func:`newmark` was asked not to compute it). Other paths than the
+    modal scan may return them as column views of one (nt, 2n) array (copy one to keep it
+    contiguous).
 
     Attributes
     ----------
@@ -498,10 +499,11 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool, compiled: bool
         # (the eigen-decomposition, once: the modal sections reuse it if the scan declines)
         eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
         plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
-    if plan is not None:                          # u, v, a: column views of one array
-        states = run_scan(plan, p, x0, compiled=compiled)
-        return states[:, :n], states[:, n:2 * n], (states[:, 2 * n:] if accelerations
-                                                   else None)
+    if plan is not None:                          # u, v, a: arrays of their own
+        u, v, *a = run_scan_split(plan, p, x0, (n,) * (3 if accelerations else 2),
+                                  compiled=compiled, loads_name="load")
+        return u, v, (a[0] if accelerations else None)
+    check_finite_array("load", p)
     if n <= MAX_DOF:
         if extra is None:
             x, a = run_blocked(block_plan(rec.A, rec.B1, rec.B0), p, x0), None
@@ -593,7 +595,8 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         if mat.shape != (n, n):
             raise ValueError(f"{name}: expected shape ({n}, {n}), got {mat.shape}")
     constants = NewmarkConstants.of(dt, scheme, beta, gamma)
-    p = check_finite_array("load", load)
+    # (NaN and inf: checked where the loads are read, by the modal scan chunk by chunk)
+    p = check_finite_array("load", load, finite=False)
     if p.ndim == 1 and n == 1:
         p = p[:, None]
     if p.ndim != 2 or p.shape[1] != n:
@@ -613,6 +616,7 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
         if method != "reference":
             u, v, a = _fast_path(rec, Km, Cm, p, x0, accelerations, method == "compiled")
         else:
+            check_finite_array("load", p)
             x = _loop(rec, p, x0)
             u, v = x[:, :n], x[:, n:]
             a = (p - v @ Cm.T - u @ Km.T) @ rec.Minv.T if accelerations else None

@@ -16,8 +16,11 @@ entries ``lam^(L(b-b'))`` (all ``<= 1`` in modulus); each start is added to its 
 first scaled input, so the cumulative sum yields the bracket directly. The modal inputs are
 ONE real GEMM of the loads (the complex coordinates interleaved as re/im floats; with
 ``B1 == B0`` to round-off, as for average acceleration, of ``p_{i+1} + p_i``) and the
-outputs ``[x, E x + F p]`` ONE real GEMM of ``[w | p]`` that folds ``2 Re(V w)``. Time runs
-in cache-sized chunks: no series-long temporaries.
+outputs ``[x, E x + F p]`` real GEMMs that fold ``2 Re(V w)``: one per column group asked
+for (:func:`run_scan_split`: Newmark's ``u``, ``v`` and ``a`` as arrays of their own), of
+``w`` for the states and of ``w`` and ``p`` for the extra outputs. Time runs in cache-sized
+chunks: no series-long temporaries; the loads are checked for NaN and inf chunk by chunk
+as they are read.
 
 Precision is decided up front from the eigenvalues: the growth ``|lam|^-L`` inside a block
 stays below :data:`GROWTH_MAX` (``L`` a power of two from the smallest ``|lam|``), and
@@ -29,13 +32,16 @@ the eigenvalues are not finite or do not come in conjugate pairs.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 
-from .compiled import INSTALL_HINT, available, recursion_kernel
+from .compiled import INSTALL_HINT, available, pair_recursion_kernel, recursion_kernel
 
-__all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "scan_plan"]
+__all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "run_scan_split",
+           "scan_plan"]
 
 #: Largest growth ``|lam|^-L`` of the scaled inputs inside a block.
 GROWTH_MAX = 1e4
@@ -258,9 +264,11 @@ def _carry_matrix(lam_block, nblk: int) -> np.ndarray:
     return mat
 
 
-def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
+def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False,
+             loads_name: str = "p") -> np.ndarray:
     """The outputs ``[x, E x + F p]`` (nt, m [+ e]) of the recurrence driven by ``p``
-    (nt, n_in) from ``x0`` (m,).
+    (nt, n_in) from ``x0`` (m,), as one array (:func:`run_scan_split` gives column groups
+    as arrays of their own).
 
     Parameters
     ----------
@@ -274,9 +282,11 @@ def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
         Run the modal coordinates through the Numba-compiled recursion
         (:mod:`randvib.timedomain.compiled`) instead of the blocked scan in numpy (same
         results to rounding; needs Numba).
+    loads_name : str, default "p"
+        What error messages call the loads (:func:`randvib.timedomain.newmark`: ``load``).
 
-    Loads are not checked for NaN or inf here (a NaN propagates);
-    :func:`randvib.timedomain.newmark` checks them before calling.
+    The loads are checked for NaN and inf chunk by chunk, as the scan reads them (no
+    separate pass over the record).
 
     Returns
     -------
@@ -286,7 +296,8 @@ def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``p`` has no step or the shapes of ``p`` or ``x0`` do not fit the plan.
+        If ``p`` has no step, holds NaN or inf, or the shapes of ``p`` or ``x0`` do not
+        fit the plan.
     ImportError
         With ``compiled=True`` if Numba is not installed.
 
@@ -302,9 +313,70 @@ def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
     >>> round(float(np.abs(x[:, 0]).max()), 9), bool(np.allclose((x ** 2).sum(1), 1.0))
     (1.0, True)
     """
+    return run_scan_split(plan, p, x0, (plan.output_map.shape[1],), compiled=compiled,
+                          loads_name=loads_name)[0]
+
+
+def run_scan_split(plan: ScanPlan, p, x0, widths: Sequence[int], *,
+                   compiled: bool = False, loads_name: str = "p") -> tuple[np.ndarray, ...]:
+    """The outputs of :func:`run_scan`, their columns in consecutive groups of the given
+    widths, each group an array of its own (C-contiguous).
+
+    Each group is written by a product of its own per chunk: for a Newmark record's
+    ``u``, ``v`` and ``a`` three arrays of (nt, n) instead of one of (nt, 3 n), which
+    glibc serves from its heap up to three times longer records (below its 32 MiB mmap
+    threshold a freed array's pages are reused instead of being mapped and zeroed afresh;
+    measured on the 7-DOF car with the compiled recursion: 12.5 ms instead of 19.8 ms at
+    2·10⁵ steps; 76 instead of 85 ms at 10⁶ steps, where all arrays are fresh pages).
+
+    Parameters
+    ----------
+    plan : ScanPlan
+        From :func:`scan_plan`.
+    p : numpy.ndarray (nt, n_in)
+        Loads [units of ``p``], ``p_i`` at step ``i``.
+    x0 : numpy.ndarray (m,)
+        State at step 0 [units of ``x``].
+    widths : sequence of int
+        Column counts of the groups (each >= 1), summing to the plan's outputs ``m [+ e]``.
+    compiled, loads_name
+        As for :func:`run_scan`.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        One (nt, width) array per group, in order.
+
+    Raises
+    ------
+    ValueError
+        If ``widths`` do not split the outputs, ``p`` has no step, holds NaN or inf, or
+        the shapes of ``p`` or ``x0`` do not fit the plan.
+    ImportError
+        With ``compiled=True`` if Numba is not installed.
+
+    Examples
+    --------
+    Positions and velocities of an undamped oscillator as two arrays, equal to the
+    columns of :func:`run_scan` to rounding (the products differ in shape):
+
+    >>> import numpy as np
+    >>> from randvib.timedomain.newmark import newmark_recurrence
+    >>> rec = newmark_recurrence(np.eye(1), np.zeros((1, 1)), np.eye(1), 0.05)
+    >>> plan = scan_plan(rec.A, rec.B1, rec.B0)
+    >>> u, v = run_scan_split(plan, np.zeros((5000, 1)), [1.0, 0.0], (1, 1))
+    >>> x = run_scan(plan, np.zeros((5000, 1)), [1.0, 0.0])
+    >>> u.shape, bool(np.allclose(np.hstack([u, v]), x, rtol=0, atol=1e-13))
+    ((5000, 1), True)
+    """
     p = np.ascontiguousarray(p, dtype=float)
     x0 = np.asarray(x0, dtype=float)
     m = plan.modal.shape[1]
+    n_out = plan.output_map.shape[1]
+    widths = tuple(int(w) for w in widths)
+    if not widths or min(widths) < 1 or sum(widths) != n_out:
+        raise ValueError(f"widths: expected column counts >= 1 summing to the plan's "
+                         f"{n_out} outputs, got {widths}")
     n_in = plan.load_map.shape[0] // (1 if plan.same else 2)
     if p.ndim != 2 or p.shape[1] != n_in:
         raise ValueError(f"p: expected shape (nt, {n_in}), got {p.shape}")
@@ -315,66 +387,138 @@ def run_scan(plan: ScanPlan, p, x0, *, compiled: bool = False) -> np.ndarray:
         raise ValueError("p: needs at least one time step, got 0")
     if compiled and not available():
         raise ImportError(f"compiled=True: {INSTALL_HINT}")
-    out = np.empty((nt, plan.output_map.shape[1]))
-    out[0, :m] = x0
+    finite = _FiniteRows(p, loads_name)
+    finite.check(0, 1)
+    first = np.empty(n_out)
+    first[:m] = x0
     if plan.extra is not None:
         E, F = plan.extra
-        out[0, m:] = E @ x0 + F @ p[0]
+        first[m:] = E @ x0 + F @ p[0]
+    groups = list(pairwise(np.cumsum((0, *widths))))
+    outs = tuple(np.empty((nt, w)) for w in widths)
+    for out, (a, b) in zip(outs, groups, strict=True):
+        out[0] = first[a:b]
     if nt > 1:
-        _scan_chunks(plan, p, plan.modal @ x0, out, recursion_kernel() if compiled else None)
-    return out
+        kernel = None if not compiled else (pair_recursion_kernel() if plan.same
+                                            else recursion_kernel())
+        _scan_chunks(plan, p, plan.modal @ x0, outs, _output_blocks(plan, groups), finite,
+                     kernel)
+    return outs
 
 
-def _scan_chunks(plan: ScanPlan, p, c0, out, kernel=None) -> None:
-    """Rows 1 .. nt-1 of ``out``, chunk by chunk, from the modal state ``c0`` at step 0
-    (``kernel``: the compiled modal recursion, else the blocked scan in numpy)."""
+def _output_blocks(plan: ScanPlan, groups) -> list[tuple]:
+    """Per column group ``(a, b)`` of the outputs: its rows of the output map on the modal
+    states (2 k, b - a), on the loads (n_in, b - a) and on both ``[w | p]`` (2 k + n_in,
+    b - a); the last two None for a group of states only (their rows on the loads are
+    zero)."""
+    k2, m = plan.load_map.shape[1], plan.modal.shape[1]
+    return [(np.ascontiguousarray(plan.output_map[:k2, a:b]),
+             np.ascontiguousarray(plan.output_map[k2:, a:b]) if b > m else None,
+             np.ascontiguousarray(plan.output_map[:, a:b]) if b > m else None)
+            for a, b in groups]
+
+
+def _scan_chunks(plan: ScanPlan, p, c0, outs, blocks, finite, kernel=None) -> None:
+    """Rows 1 .. nt-1 of each of ``outs`` (its :func:`_output_blocks` in ``blocks``),
+    chunk by chunk, from the modal state ``c0`` at step 0, each chunk's loads checked by
+    ``finite`` (a :class:`_FiniteRows`) first (``kernel``: the compiled modal recursion,
+    of pairs of load rows where ``plan.same``, else the blocked scan in numpy)."""
     L, k2 = plan.block, plan.load_map.shape[1]
     nt, n_in = p.shape
     nblk = min(plan.nblk, -(-(nt - 1) // L))
     steps = L * nblk
-    modal = np.zeros((steps, k2))                       # w interleaved, contiguous
-    flat = modal.reshape(nblk, L, k2)
-    w = modal.view(complex).reshape(nblk, L, k2 // 2)
-    # the output GEMM's input [w | p]: w itself without extra outputs, else a copy beside p
-    # (the compiled recursion writes w there directly)
-    gemm_in = modal if plan.extra is None else np.zeros((steps, plan.output_map.shape[0]))
+    with_p = any(on_p is not None for _, on_p, _ in blocks)
+    pairs = kernel is not None and plan.same
+    modal = np.zeros((steps + 1, k2))       # w interleaved, contiguous (+ the row q_e)
     loads = np.zeros((steps, plan.load_map.shape[0]))
-    drive = np.zeros((k2 // 2, nblk + 1, 1), complex)  # per mode [c_0, e_0 .. e_nb-1]
-    drive[:, 0, 0] = c0
-    ones = np.ones((1, L))
+    if pairs:
+        # the kernel writes w and copies p beside it: [w | p], one product per group
+        joined = np.zeros((steps, k2 + (n_in if with_p else 0)))
+        states, p_beside = joined[:, :k2], joined[:, k2:]
+    else:
+        # a group with extra outputs: its product on the loads in place, that on w added
+        states, spare = modal, [None if on_p is None else np.empty((steps, on_p.shape[1]))
+                                for _, on_p, _ in blocks]
     if kernel is not None:
         state, lam = np.array(c0, dtype=complex), np.ascontiguousarray(plan.up[0])  # lam^1
-        modes_in, modes_out = modal.view(complex), gemm_in[:, :k2].view(complex)
+        modes = modal.view(complex)
+        modes_out = states.view(complex)
+    else:
+        flat = modal[:steps].reshape(nblk, L, k2)
+        w = modal[:steps].view(complex).reshape(nblk, L, k2 // 2)
+        drive = np.zeros((k2 // 2, nblk + 1, 1), complex)  # per mode [c_0, e_0 .. e_nb-1]
+        drive[:, 0, 0] = c0
+        ones = np.ones((1, L))
     for s in range(1, nt, steps):
         e = min(s + steps, nt)
         k = e - s
-        nb = -(-k // L)
-        rows = nb * L
+        finite.check(s, e)
+        if pairs:                   # q_i = G p_i, rows s-1 .. e-1, then w (and p) by the loop
+            np.matmul(p[s - 1:e], plan.load_map, out=modal[:k + 1])
+            kernel(modes[:k + 1], modes_out[:k], lam, state, p[s:e, :p_beside.shape[1]],
+                   p_beside[:k])
+            for out, (on_w, on_p, on_both) in zip(outs, blocks, strict=True):
+                if on_p is None:
+                    np.matmul(states[:k], on_w, out=out[s:e])
+                else:
+                    np.matmul(joined[:k], on_both, out=out[s:e])
+            continue
         if plan.same:
             np.add(p[s:e], p[s - 1:e - 1], out=loads[:k])
         else:
             loads[:k, :n_in] = p[s:e]
             loads[:k, n_in:] = p[s - 1:e - 1]
-        if kernel is not None:      # the recursion as one compiled loop, w written beside p
+        if kernel is not None:      # the recursion as one compiled loop, in place
             np.matmul(loads[:k], plan.load_map, out=modal[:k])
-            kernel(modes_in[:k], modes_out[:k], lam, state)
-            if plan.extra is not None:
-                gemm_in[:k, k2:] = p[s:e]
-            np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
-            continue
-        if k < rows:
-            loads[k:rows] = 0.0
-        np.matmul(loads[:rows], plan.load_map, out=modal[:rows])
-        wb = w[:nb]
-        wb *= plan.down
-        # the blocks' scaled sums e_b (a GEMV each), then the block starts c_0 .. c_nb
-        drive[:, 1:nb + 1, 0] = np.matmul(ones, flat[:nb])[:, 0].view(complex).T
-        starts = np.matmul(plan.carry[:, :nb + 1, :nb + 1], drive[:, :nb + 1])[:, :, 0]
-        wb[:, 0] += starts[:, :nb].T                     # the start enters the running sum
-        drive[:, 0, 0] = starts[:, nb]
-        np.cumsum(wb, axis=1, out=wb)
-        wb *= plan.up
-        if plan.extra is not None:
-            gemm_in[:k, :k2] = modal[:k]
-            gemm_in[:k, k2:] = p[s:e]
-        np.matmul(gemm_in[:k], plan.output_map, out=out[s:e])
+            kernel(modes[:k], modes[:k], lam, state)
+        else:
+            _blocked_chunk(plan, loads, modal, flat, w, drive, ones, k)
+        for out, (on_w, on_p, _), buf in zip(outs, blocks, spare, strict=True):
+            if on_p is None:
+                np.matmul(modal[:k], on_w, out=out[s:e])
+            else:
+                np.matmul(p[s:e], on_p, out=out[s:e])
+                np.matmul(modal[:k], on_w, out=buf[:k])
+                out[s:e] += buf[:k]
+
+
+def _blocked_chunk(plan: ScanPlan, loads, modal, flat, w, drive, ones, k: int) -> None:
+    """The modal states of one chunk of ``k`` steps into ``modal[:k]`` by the blocked
+    scan in numpy (``drive[:, 0]`` carries the state from chunk to chunk)."""
+    L = plan.block
+    nb = -(-k // L)
+    rows = nb * L
+    if k < rows:
+        loads[k:rows] = 0.0
+    np.matmul(loads[:rows], plan.load_map, out=modal[:rows])
+    wb = w[:nb]
+    wb *= plan.down
+    # the blocks' scaled sums e_b (a GEMV each), then the block starts c_0 .. c_nb
+    drive[:, 1:nb + 1, 0] = np.matmul(ones, flat[:nb])[:, 0].view(complex).T
+    starts = np.matmul(plan.carry[:, :nb + 1, :nb + 1], drive[:, :nb + 1])[:, :, 0]
+    wb[:, 0] += starts[:, :nb].T                     # the start enters the running sum
+    drive[:, 0, 0] = starts[:, nb]
+    np.cumsum(wb, axis=1, out=wb)
+    wb *= plan.up
+
+
+class _FiniteRows:
+    """Checks rows of the loads for NaN and inf as the scan reaches them, while they are in
+    cache (one bool buffer of a chunk, no pass of its own over the record)."""
+
+    def __init__(self, p: np.ndarray, name: str) -> None:
+        self.p, self.name = p, name
+        self.mask = np.empty((0, p.shape[1]), bool)
+
+    def check(self, start: int, stop: int) -> None:
+        """Raise ValueError naming the loads and the first bad flat index in rows
+        ``start .. stop - 1``."""
+        rows = self.p[start:stop]
+        if self.mask.shape[0] < rows.shape[0]:
+            self.mask = np.empty(rows.shape, bool)
+        mask = self.mask[:rows.shape[0]]
+        np.isfinite(rows, out=mask)
+        if not mask.all():
+            bad = int(np.flatnonzero(~mask.ravel())[0]) + start * self.p.shape[1]
+            raise ValueError(f"{self.name}: contains NaN or infinite values (first at flat "
+                             f"index {bad})")
