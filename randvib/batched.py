@@ -504,14 +504,24 @@ class BatchedEvaluator:
         maps = real_modal_maps(*mats)
         if maps is None:
             return None
-        var = np.empty((B, len(plan.outputs)))                              # sums of squares
-        Y = self._response(B if B == 1 else self.chunk)(maps, sums=var)     # (B, p, 2 T nf)
-        aw2 = Y[:, self.j_seat] ** 2 @ self.wk2 if self.weighted else np.zeros(B)
         # variances infinite in theory (their grid sums are finite): inf
         orders = (0,) if self.powers is None else _MOMENT_ORDERS
         ends, at_modes = divergent_outputs(maps, self.road, self.coherence, self.speed,
                                            plan.wheel_positions, orders)
         at_ends = ends[..., 0]
+        # outputs infinite for every design of the chunk are not evaluated (e.g. tire forces
+        # on a road without band limits), unless the seat's weighted acceleration or the
+        # spectral moments (finite at some orders where the variance is not) need them
+        rows = np.flatnonzero(~(at_ends | at_modes).all(axis=0))
+        if (self.weighted and self.j_seat not in rows) or self.powers is not None:
+            rows = np.arange(len(plan.outputs))
+        var = np.full((B, len(plan.outputs)), np.inf)
+        sums = np.empty((B, rows.size))                                    # sums of squares
+        Y = self._response(B if B == 1 else self.chunk)(
+            maps if rows.size == len(plan.outputs) else maps.rows(rows), sums=sums)
+        var[:, rows] = sums                                                # Y: (B, rows, 2 T nf)
+        aw2 = Y[:, int(np.searchsorted(rows, self.j_seat))] ** 2 @ self.wk2 if self.weighted \
+            else np.zeros(B)
         var[at_ends | at_modes] = np.inf
         if self.weighted:  # Wk decays at both ends: only an undamped mode makes a_w infinite
             aw2 = np.where(at_modes[:, self.j_seat], np.inf, aw2)

@@ -114,6 +114,47 @@ def test_bad_input(kwargs, match):
                 **args)
 
 
+@pytest.mark.parametrize("path", ["reference", "blocks", "scan", "scan, linear",
+                                  "sections", "loop"])
+@pytest.mark.parametrize("row", ["first", "last"])
+def test_a_bad_load_is_named_on_every_path(path, row, monkeypatch):
+    """Every path checks the loads (the scan chunk by chunk as it reads them, the others
+    before they start): NaN in the first or last row is a ValueError with its flat index,
+    whichever path the record takes."""
+    import importlib
+
+    nm = importlib.import_module("randvib.timedomain.newmark")    # (not the function)
+    car = rv.vehicles.full_car()
+    n = car.n_dof
+    long = path.startswith("scan") or path in ("sections", "loop")
+    p = np.ones((nm.SCAN_MIN_STEPS + 10 if long else 300, n))
+    if path in ("sections", "loop"):                          # the scan declines
+        monkeypatch.setattr(nm, "scan_plan", lambda *a, **k: None)
+        monkeypatch.setattr(nm, "MAX_DOF", 0)                 # and blocks are not taken
+    if path == "loop":
+        monkeypatch.setattr(nm, "modal_sections", lambda *a, **k: None)
+    taken = []
+    for name in ("run_scan_split", "run_blocked", "run_sections", "_loop"):
+        real = getattr(nm, name)
+        monkeypatch.setattr(nm, name, lambda *a, _r=real, _n=name, **k: taken.append(_n)
+                            or _r(*a, **k))
+    i = 0 if row == "first" else p.shape[0] - 1
+    p[i, 2] = np.nan
+    with pytest.raises(ValueError, match=rf"^load: contains NaN or infinite values \(first "
+                                         rf"at flat index {i * n + 2}\)"):
+        newmark(car.M, car.C, car.K, p, 1e-3, scheme="linear" if "linear" in path
+                else "average", method="reference" if path == "reference" else "auto")
+    want = {"reference": [], "blocks": [], "scan": ["run_scan_split"],
+            "scan, linear": ["run_scan_split"], "sections": [], "loop": []}[path]
+    assert taken == want          # the scan reached the row; the others checked up front
+    p[i, 2] = 1.0                 # and with the NaN gone, the path is the one named
+    newmark(car.M, car.C, car.K, p, 1e-3, scheme="linear" if "linear" in path
+            else "average", method="reference" if path == "reference" else "auto")
+    assert taken[len(want):] == [{"reference": "_loop", "blocks": "run_blocked",
+                                  "scan": "run_scan_split", "scan, linear": "run_scan_split",
+                                  "sections": "run_sections", "loop": "_loop"}[path]]
+
+
 def _run_varying(M, system, nt, dt, u0, v0, scheme="average"):
     """Drive newmark_varying from rest-or-given initial state, a_0 from equilibrium."""
     k = NewmarkConstants.of(dt, scheme)

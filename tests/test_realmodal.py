@@ -53,6 +53,34 @@ def test_batched_real_form_equals_stacked_solves(designs):
                                    atol=0)
 
 
+@pytest.mark.parametrize("rows", [[2], [0, 3], [3, 1, 2]])
+def test_a_subset_of_the_outputs_equals_their_solves(rows):
+    """``maps.rows``: the evaluator then writes those outputs only (the first rows of its
+    work array), each equal to its own stacked solve, with its sum of squares."""
+    cars = [rv.vehicles.quarter_car(), rv.vehicles.quarter_car(cs=4e4, ct=3e3)]
+    outputs = ["body.accel", "stroke.W", "tire.W.force", "wheel.W.accel"]
+    L = rv.road.excitation(ISO8608("C"), F, 20.0, cars[0].wheel_positions).factor
+    maps = real_modal_maps(*_stack(cars, outputs)).rows(np.array(rows))
+    sums = np.full((2, len(rows)), np.nan)
+    Y = ResponseEvaluator(W, L, 2, len(outputs), batch=2)(maps, sums=sums)
+    assert Y.shape == (2, len(rows), 2 * F.size)
+    Y = Y.view(complex).reshape(2, len(rows), *L.shape[1:])
+    for b, car in enumerate(cars):
+        ref = _solve_reference(car, [outputs[j] for j in rows], L)
+        np.testing.assert_allclose(Y[b], ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+        np.testing.assert_allclose(sums[b], (np.abs(ref) ** 2).sum(axis=(1, 2)), rtol=1e-9,
+                                   atol=0)
+
+
+def test_more_output_rows_than_the_evaluator_holds_are_named():
+    car = rv.vehicles.quarter_car()
+    L = rv.road.excitation(ISO8608("C"), F, 20.0, car.wheel_positions).factor
+    maps = real_modal_maps(*_stack([car], ["body.accel", "stroke.W", "tire.W.force"]))
+    with pytest.raises(ValueError, match="maps: 3 output rows, more than the 2 this "
+                                         "evaluator was made for"):
+        ResponseEvaluator(W, L, 2, 2)(maps)
+
+
 @pytest.mark.parametrize("shape", [(2, 1), (1, 2), (2,), (2, 2, 1)])
 def test_sums_of_a_wrong_shape_are_named(shape):
     """Room for at least the batch's designs, one column per output."""

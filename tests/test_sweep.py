@@ -116,6 +116,51 @@ def test_batched_path_equals_reference_path(model, grid, indices):
             assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
 
 
+@pytest.mark.parametrize("model, grid, indices, dropped", [
+    pytest.param("full_car", {"csf": [3e3, 9e3], "ksr": [3.5e6, 5e6]},
+                 ["max.dlc", "tire_force_rms.FL", "body_accel_rms", "weighted_accel_rms",
+                  "seat_accel_rms", "max.stroke_rms", "roll_accel_rms"], 4,
+                 id="full-car-tire-forces-infinite"),
+    pytest.param("quarter_car", {"cs": [5e3, 15e3], "ct": [0.0, 5e4]},
+                 ["dlc.W", "body_accel_rms", "stroke_rms.W"], 0,
+                 id="quarter-car-tire-force-infinite-for-some"),
+])
+def test_outputs_infinite_for_a_whole_chunk_are_not_evaluated(model, grid, indices, dropped,
+                                                              monkeypatch):
+    """On a road without band limits tire damping makes the tire forces' variances infinite
+    (their PSD tends to a constant): the batched path leaves those rows out of the response
+    products when they are infinite for every design of a chunk (the full car's 4 tire
+    forces), and its indices still equal the reference path's (inf where it says inf). With
+    undamped tires (ct = 0) in the chunk the rows are evaluated."""
+    from randvib.vehicle import realmodal
+
+    left_out = []           # per call on the chunk of 4 designs: outputs not evaluated
+    real_call = realmodal.ResponseEvaluator.__call__
+
+    def spy(self, maps, **kw):
+        if maps.Q.shape[0] == 4:
+            left_out.append(self._out_shape[1] - maps.G.shape[1])
+        return real_call(self, maps, **kw)
+
+    monkeypatch.setattr(realmodal.ResponseEvaluator, "__call__", spy)
+    kw = dict(indices=indices, coherence=rv.road.Isotropic(), progress=False,
+              f=np.geomspace(0.01, 1000.0, 3000))
+    sweep(model, grid, ROAD, 20.0, method="batched", **kw)     # band-limited: all finite
+    assert left_out == [0]
+    road = rv.road.ISO8608("C")                              # no band limits
+    with pytest.warns(rv.warnings.InfiniteVarianceWarning):
+        fast = sweep(model, grid, road, 20.0, method="batched", **kw)
+    assert left_out == [0, dropped]
+    with pytest.warns(rv.warnings.InfiniteVarianceWarning):
+        ref = sweep(model, grid, road, 20.0, method="reference", **kw)
+    infinite = 0
+    for ra, rb in zip(fast.rows, ref.rows, strict=True):
+        for k in indices:
+            assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
+            infinite += np.isinf(rb[k])
+    assert infinite >= len(fast.rows) // 2        # the damped tires' indices are infinite
+
+
 def preloaded_quarter_car(cs=15e3):
     """A quarter car whose wheel carries twice its spring-network static load (a factory at
     module level, so that it pickles)."""

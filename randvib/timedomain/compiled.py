@@ -122,7 +122,9 @@ def pair_recursion_kernel():
     overwritten) or have any row stride; ``lam`` and ``state`` as for
     :func:`modal_recursion`. In the same pass the real (steps, width) ``rows`` are copied
     to ``rows_out`` (e.g. the loads beside the modal states in one array, for one output
-    product of both; width 0 for none). Compiled as :func:`recursion_kernel` is.
+    product of both; width 0 for none). Compiled as :func:`recursion_kernel` is, and like
+    it without checks: the caller guarantees the shapes (a ``q`` of fewer than steps + 1
+    rows, or a ``rows_out`` narrower than ``rows``, reads or writes past their ends).
 
     Returns
     -------

@@ -15,7 +15,8 @@ which for a chunk of ``nblk`` blocks is a small lower-triangular Toeplitz produc
 entries ``lam^(L(b-b'))`` (all ``<= 1`` in modulus); each start is added to its block's
 first scaled input, so the cumulative sum yields the bracket directly. The modal inputs are
 ONE real GEMM of the loads (the complex coordinates interleaved as re/im floats; with
-``B1 == B0`` to round-off, as for average acceleration, of ``p_{i+1} + p_i``) and the
+``B1 == B0`` to round-off, as for average acceleration, of ``p_{i+1} + p_i``, or with the
+compiled recursion of ``p_i`` itself, the recursion adding the rows ``q_i + q_{i+1}``) and the
 outputs ``[x, E x + F p]`` real GEMMs that fold ``2 Re(V w)``: one per column group asked
 for (:func:`run_scan_split`: Newmark's ``u``, ``v`` and ``a`` as arrays of their own), of
 ``w`` for the states and of ``w`` and ``p`` for the extra outputs. Time runs in cache-sized

@@ -52,6 +52,31 @@ class RealModalMaps:
     c1: np.ndarray
     G: np.ndarray
 
+    def rows(self, outputs: np.ndarray) -> RealModalMaps:
+        """The maps of the outputs ``outputs`` (indices into the p outputs) only.
+
+        Parameters
+        ----------
+        outputs : ndarray of int
+            Output rows to keep, in the order wanted.
+
+        Returns
+        -------
+        RealModalMaps
+            The same ``Q``, ``c0``, ``c1``; ``G`` (B, len(outputs), 2n + 2N).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> one = lambda x: np.array([[[x]]])
+        >>> maps = real_modal_maps(one(1.0), one(0.2), one(4.0), one(4.0), one(0.0),
+        ...                        np.array([[[1.0], [2.0]]]), np.zeros((1, 2, 1)),
+        ...                        np.zeros((1, 2, 1)), np.zeros((1, 2, 1)), np.zeros((1, 2, 1)))
+        >>> bool(np.array_equal(maps.rows(np.array([1])).G[:, 0], maps.G[:, 1]))
+        True
+        """
+        return RealModalMaps(self.Q, self.c0, self.c1, np.ascontiguousarray(self.G[:, outputs]))
+
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every block, each (B, n): for a
         complex pair ``sqrt(c0) / 2 pi`` and ``c1 / (2 sqrt(c0))``; a block of two real
@@ -256,14 +281,15 @@ class ResponseEvaluator:
     @limited
     def __call__(self, maps: RealModalMaps, out: np.ndarray | None = None,
                  sums: np.ndarray | None = None) -> np.ndarray:
-        """``Y`` as a float view (B, p, 2 T nf) of the complex (B, p, T, nf).
+        """``Y`` as a float view (B, q, 2 T nf) of the complex (B, q, T, nf), ``q`` the
+        output rows of ``maps.G`` (at most the ``n_outputs`` the evaluator was made for).
 
-        Written to ``out`` if given (float, (>= B, p, 2 T nf)), else to a work array that
-        the next call overwrites and :meth:`close` gives back. With ``sums`` (float,
-        (>= B, p)) each row's sum of squares ``sum |Y_p|²`` is written there too, while the
-        design's rows are still in the cache (the variances, when ``L`` carries the grid's
-        quadrature weights)."""
-        B = maps.Q.shape[0]
+        Written to ``out`` if given (float, (>= B, >= q, 2 T nf), its first q rows), else to
+        a work array that the next call overwrites and :meth:`close` gives back. With
+        ``sums`` (float, (>= B, q)) each row's sum of squares ``sum |Y_q|²`` is written
+        there too, while the design's rows are still in the cache (the variances, when ``L``
+        carries the grid's quadrature weights)."""
+        B, q = maps.Q.shape[0], maps.G.shape[1]
         _, T, nf = self.shape
         m, n = self.m, self.m // 2
         if out is None:
@@ -271,6 +297,9 @@ class ResponseEvaluator:
                 self.Y = borrow(self._out_shape)
                 self._own.append(self.Y)
             out = self.Y
+        if q > self._out_shape[1]:
+            raise ValueError(f"maps: {q} output rows, more than the {self._out_shape[1]} this "
+                             "evaluator was made for")
         if sums is not None and (sums.ndim != 2 or sums.shape[0] < B
                                  or sums.shape[1] != maps.G.shape[1]):
             raise ValueError(f"sums: expected shape (>= {B}, {maps.G.shape[1]}), got "
@@ -287,7 +316,7 @@ class ResponseEvaluator:
             np.multiply(maps.c1[b, :, None], w, out=inv.imag)
             np.reciprocal(inv, out=inv)
             z *= inv[:, None, None, :]
-            np.matmul(maps.G[b], Z[:self.rows], out=out[b])
+            np.matmul(maps.G[b], Z[:self.rows], out=out[b, :q])
             if sums is not None:
-                np.vecdot(out[b], out[b], out=sums[b])
-        return out[:B]
+                np.vecdot(out[b, :q], out[b, :q], out=sums[b])
+        return out[:B, :q]
