@@ -63,7 +63,9 @@ HOW = [
     "real-times-complex GEMMs over all frequencies, without forming H.",
     "* **Batched sweeps** (`randvib/batched.py`): parameters entering the matrices affinely "
     "are evaluated in chunks of designs along a leading axis; the response products run "
-    "design after design in one cache-resident work array of one design.",
+    "design after design in one cache-resident work array of one design, for the outputs "
+    "that are not infinite for every design of the chunk (an index's variance infinite in "
+    "theory is `inf` whatever its grid sum).",
     "* **Divergence check** (`randvib/divergence.py`): which variances are infinite is read "
     "off the modal form's FRF on 20 far frequencies (5 at each end of a decade below and "
     "of one above the dynamics: the points the slope is read from; 30 on one profile or "
@@ -103,41 +105,40 @@ HOW = [
     "or 4.7 ms depending on what ran before it (fresh pages for its temporaries at every "
     "call, or not), which had moved this ratio between 0.8 and 1.5.",
     "",
-    "Why the missed targets are missed, and how close the others are (measured on two "
-    "hosts of this project's 2-core machine kind: the table's, GEMM 61–64 GFLOP/s, and an "
-    "earlier one, 71 GFLOP/s, on which the same code measured FRF 1.07x, sweep 3.06x and "
-    "Newmark 1.49x idle):",
+    "Why the missed targets are missed, and how close the others are (measured on this "
+    "project's 2-core machine kind, GEMM rate 51–67 GFLOP/s between runs):",
     "",
     "* **FRF floor**: the floor counts the two products at the GEMM rate of a 768³ product; "
     "these products have inner dimensions 12 and 26 and run at 25–29 GFLOP/s in OpenBLAS "
     "(0.5 ms, not 0.2), and with the complex reciprocals and scaling the evaluator alone is "
-    "0.9 ms (2.4x the floor). The rest of the 3.0–3.8 ms is some fifteen pieces of 0.02–0.4 ms "
+    "0.9 ms (2.4x the floor). The rest of the 3.1–3.3 ms is some fifteen pieces of 0.02–0.4 ms "
     "each (eigen-decomposition and real basis 0.4, stack of `[L; sL; s²L]` 0.17, divergence "
     "check 0.25, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
     "0.12). The numpy script does the same algebra in complex arithmetic without those "
     "checks and indices, at about the same time: within 2x of the floor, or 2x the script, "
     "needs one compiled kernel for the whole pipeline, not numpy calls.",
-    "* **Newmark vs Numba** (missed on the table's host: single quick runs 1.10–1.39x; at "
-    "the target's edge on the earlier one: 1.41–1.57x, 1.55x at 1e6 steps): the textbook "
-    "loop does ~200 multiply-adds per step in compiled scalar code "
-    "(~95 ns per step at 2e5 steps). With the compiled recursion randvib takes ~65 ns: the "
-    "recursion itself 8, the load product 7, the output product 18, the load sums and the "
-    "copy of the loads beside the modal states 8, the rest first touch of the 34 MB output "
-    "and the calls per chunk of 2,048 steps; input checks and set-up add ~1 ms per call. "
-    "Numpy only, the blocked scan's scalings and cumulative sums take the recursion's place "
-    "(~110 ns per step, 0.85–0.94x). At the quick run's 2e5 steps randvib's one (nt, 21) "
-    "output array (33.6 MB) lies just above glibc's largest heap threshold (32 MiB, where "
-    "the benchmark pins it) and comes as fresh pages at every call, while the baseline's "
-    "three 11 MB arrays are recycled from the heap: measured 17.5–18.2 ms per call at "
-    "199,000 steps, 22.3–23.5 ms at 200,000, the baseline 21.8–22.7 ms at both. Three "
-    "arrays of their own (three output GEMMs) measured from 5 % slower to 10 % faster in "
-    "alternated runs on the two hosts, and are not taken.",
-    "* **Sweep vs batched numpy** (at the target: single quick runs 2.87–3.01x on the "
-    "table's host, 2.95–3.37x on the earlier one): "
-    "with the allocator pinned the baseline no longer page-faults on its temporaries. Of "
-    "randvib's 0.31–0.40 ms per design, 60 % are the response products, 12 % the divergence "
-    "check (20 far frequencies per design, which the baseline does not make) and 11 % the "
-    "eigen-decompositions.",
+    "* **Newmark vs Numba** (met, at the edge under load: quick runs 1.54–1.61x idle, "
+    "1.42–1.60x loaded; 1.40x for the code before this change, back to back on the same "
+    "host): the textbook loop does ~200 multiply-adds per step in compiled scalar code "
+    "(~107 ns per step at 2e5 steps). randvib's compiled path takes 66–78 ns per step: "
+    "the loads in as one product per chunk, the compiled recursion (which also adds the "
+    "load pairs and copies the loads beside the modal states), `u`, `v` and `a` out by "
+    "one product each, and ~1–2 ms of checks and set-up per call (eigen-decomposition, "
+    "plan, the chunk-wise NaN check) with the caches cold. The record is memory-bound: "
+    "34 MB of outputs written per call, as by the baseline. Before this change the one "
+    "(nt, 21) output array (33.6 MB) lay just above glibc's largest heap threshold "
+    "(32 MiB, where the benchmark pins it) and came as fresh pages at every call (measured "
+    "17.5–18.2 ms at 199,000 steps, 22.3–23.5 ms at 200,000); three arrays of 11 MB are "
+    "reused from the heap. Numpy only, the blocked scan's scalings and cumulative sums "
+    "take the recursion's place (0.95–1.05x).",
+    "* **Sweep vs batched numpy** (met: quick runs 3.41–4.00x; 3.13x for the code before "
+    "this change on the same host): with the allocator pinned the baseline no longer "
+    "page-faults on its temporaries. randvib's 0.28–0.33 ms per design are mostly the "
+    "response products, then the divergence check (20 far frequencies per design, which "
+    "the baseline does not make) and the eigen-decompositions; the outputs infinite for "
+    "every design of a chunk (here the four tire forces: tire damping on a road without "
+    "band limits) are not evaluated, which the baseline, not knowing them infinite, "
+    "integrates over the grid.",
 ]
 
 
