@@ -10,7 +10,8 @@ along a leading array axis:
   (:mod:`randvib.vehicle.realmodal`: one batched eigen-decomposition, real coefficients);
 * the outputs ``Y = H_y L`` over all frequencies with the road factor ``G_in = L L^H`` and
   the square roots of the trapezoid weights folded into ``L``, so that every variance is a
-  plain sum of squares;
+  plain sum of squares (outputs whose variance is infinite in theory for every design of
+  the chunk are left out: their indices are ``inf``);
 * ISO 2631 weighting of the seat channel, statics by one batched solve, the spectral moments
   ``lambda_0, 1, 2, 4`` of the outputs when a ``damage.<output>`` index asks for them (one
   pass over ``Y`` per chunk), and every requested index as an array over the chunk (no
@@ -510,10 +511,13 @@ class BatchedEvaluator:
                                            plan.wheel_positions, orders)
         at_ends = ends[..., 0]
         # outputs infinite for every design of the chunk are not evaluated (e.g. tire forces
-        # on a road without band limits), unless the seat's weighted acceleration or the
-        # spectral moments (finite at some orders where the variance is not) need them
+        # on a road without band limits), unless the seat's weighted acceleration (Wk
+        # decays at both ends) or the spectral moments (finite at some orders where the
+        # variance is not) need them
         rows = np.flatnonzero(~(at_ends | at_modes).all(axis=0))
-        if (self.weighted and self.j_seat not in rows) or self.powers is not None:
+        if self.weighted:
+            rows = np.union1d(rows, [self.j_seat])
+        if self.powers is not None:
             rows = np.arange(len(plan.outputs))
         var = np.full((B, len(plan.outputs)), np.inf)
         sums = np.empty((B, rows.size))                                    # sums of squares
@@ -571,7 +575,7 @@ def batched_indices(plan: AffinePlan, designs, road, speed: float, coherence,
     indices : sequence of str
         Index names.
     chunk : int, optional
-        Designs per batched evaluation (default: a working set of about 16 MB).
+        Designs per batched evaluation (default: a working set of about 32 MB).
     excitation_spectrum : Spectrum, optional
         The road excitation on ``f`` for the plan's wheels (recomputed if it does not match).
     fatigue : DamageSettings, optional

@@ -79,6 +79,8 @@ def test_more_output_rows_than_the_evaluator_holds_are_named():
     with pytest.raises(ValueError, match="maps: 3 output rows, more than the 2 this "
                                          "evaluator was made for"):
         ResponseEvaluator(W, L, 2, 2)(maps)
+    with pytest.raises(ValueError, match="maps: 3 output rows, more than the 1 of out"):
+        ResponseEvaluator(W, L, 2, 3)(maps, out=np.empty((1, 1, 2 * F.size)))
 
 
 @pytest.mark.parametrize("shape", [(2, 1), (1, 2), (2,), (2, 2, 1)])

@@ -161,6 +161,37 @@ def test_outputs_infinite_for_a_whole_chunk_are_not_evaluated(model, grid, indic
     assert infinite >= len(fast.rows) // 2        # the damped tires' indices are infinite
 
 
+def test_a_seat_infinite_for_the_whole_chunk_still_gives_its_weighted_acceleration(
+        monkeypatch):
+    """On a road whose PSD falls only as n^-0.5 the seat's acceleration variance is infinite
+    (its PSD grows at high frequency) but the Wk-weighted one is finite (Wk decays): the
+    seat row stays in the products while other infinite rows are left out, and a_w equals
+    the reference path's."""
+    from randvib.vehicle import realmodal
+
+    left_out = []
+    real_call = realmodal.ResponseEvaluator.__call__
+
+    def spy(self, maps, **kw):
+        if maps.Q.shape[0] == 2:
+            left_out.append(self._out_shape[1] - maps.G.shape[1])
+        return real_call(self, maps, **kw)
+
+    monkeypatch.setattr(realmodal.ResponseEvaluator, "__call__", spy)
+    road = rv.road.PowerLaw(1e-6, w=0.5)
+    indices = ["weighted_accel_rms", "seat_accel_rms", "max.stroke_rms", "body_accel_rms"]
+    kw = dict(indices=indices, progress=False, f=np.geomspace(0.01, 1000.0, 3000))
+    with pytest.warns(rv.warnings.InfiniteVarianceWarning):
+        fast = sweep("full_car", {"csf": [3e3, 9e3]}, road, 20.0, method="batched", **kw)
+    with pytest.warns(rv.warnings.InfiniteVarianceWarning):
+        ref = sweep("full_car", {"csf": [3e3, 9e3]}, road, 20.0, method="reference", **kw)
+    assert len(left_out) == 1 and left_out[0] > 0          # some rows were left out
+    for ra, rb in zip(fast.rows, ref.rows, strict=True):
+        assert np.isinf(rb["seat_accel_rms"]) and np.isfinite(rb["weighted_accel_rms"])
+        for k in indices:
+            assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
+
+
 def preloaded_quarter_car(cs=15e3):
     """A quarter car whose wheel carries twice its spring-network static load (a factory at
     module level, so that it pickles)."""

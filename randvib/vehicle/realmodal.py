@@ -218,7 +218,7 @@ class ResponseEvaluator:
     n_blocks : int
         Number of 2x2 blocks (the model's DOF count ``n``).
     n_outputs : int
-        Number of outputs ``p``.
+        Number of outputs ``p``: the most output rows (``maps.G``) a call may have.
     batch : int
         Largest number of designs per call.
 
@@ -297,9 +297,10 @@ class ResponseEvaluator:
                 self.Y = borrow(self._out_shape)
                 self._own.append(self.Y)
             out = self.Y
-        if q > self._out_shape[1]:
-            raise ValueError(f"maps: {q} output rows, more than the {self._out_shape[1]} this "
-                             "evaluator was made for")
+        if q > out.shape[1]:
+            raise ValueError(f"maps: {q} output rows, more than the {out.shape[1]} "
+                             + ("of out" if out is not self.Y else "this evaluator was made "
+                                "for"))
         if sums is not None and (sums.ndim != 2 or sums.shape[0] < B
                                  or sums.shape[1] != maps.G.shape[1]):
             raise ValueError(f"sums: expected shape (>= {B}, {maps.G.shape[1]}), got "
