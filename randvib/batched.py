@@ -515,8 +515,9 @@ class BatchedEvaluator:
         # decays at both ends) or the spectral moments (finite at some orders where the
         # variance is not) need them
         rows = np.flatnonzero(~(at_ends | at_modes).all(axis=0))
-        if self.weighted:
-            rows = np.union1d(rows, [self.j_seat])
+        seat = self.j_seat if self.weighted else None
+        if seat is not None:
+            rows = np.union1d(rows, [seat])
         if self.powers is not None:
             rows = np.arange(len(plan.outputs))
         var = np.full((B, len(plan.outputs)), np.inf)
@@ -524,7 +525,7 @@ class BatchedEvaluator:
         Y = self._response(B if B == 1 else self.chunk)(
             maps if rows.size == len(plan.outputs) else maps.rows(rows), sums=sums)
         var[:, rows] = sums                                                # Y: (B, rows, 2 T nf)
-        aw2 = Y[:, int(np.searchsorted(rows, self.j_seat))] ** 2 @ self.wk2 if self.weighted \
+        aw2 = Y[:, int(np.searchsorted(rows, seat))] ** 2 @ self.wk2 if seat is not None \
             else np.zeros(B)
         var[at_ends | at_modes] = np.inf
         if self.weighted:  # Wk decays at both ends: only an undamped mode makes a_w infinite

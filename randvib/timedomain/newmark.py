@@ -500,9 +500,9 @@ def _fast_path(rec: Recurrence, K, C, p, x0, accelerations: bool, compiled: bool
         eig = np.linalg.eig(rec.A) if np.isfinite(rec.A).all() else None
         plan = scan_plan(rec.A, rec.B1, rec.B0, extra, eig=eig)
     if plan is not None:                          # u, v, a: arrays of their own
-        u, v, *a = run_scan_split(plan, p, x0, (n,) * (3 if accelerations else 2),
-                                  compiled=compiled, loads_name="load")
-        return u, v, (a[0] if accelerations else None)
+        u, v, *acc = run_scan_split(plan, p, x0, (n,) * (3 if accelerations else 2),
+                                    compiled=compiled, loads_name="load")
+        return u, v, (acc[0] if accelerations else None)
     check_finite_array("load", p)
     if n <= MAX_DOF:
         if extra is None:

@@ -438,7 +438,7 @@ def _scan_chunks(plan: ScanPlan, p, c0, outs, blocks, finite, kernel=None) -> No
         states, p_beside = joined[:, :k2], joined[:, k2:]
     else:
         # a group with extra outputs: its product on the loads in place, that on w added
-        states, spare = modal, [None if on_p is None else np.empty((steps, on_p.shape[1]))
+        states, spare = modal, [np.empty((0, 0) if on_p is None else (steps, on_p.shape[1]))
                                 for _, on_p, _ in blocks]
     if kernel is not None:
         state, lam = np.array(c0, dtype=complex), np.ascontiguousarray(plan.up[0])  # lam^1
