@@ -431,13 +431,14 @@ def _scan_chunks(plan: ScanPlan, p, c0, outs, blocks, finite, kernel=None) -> No
     with_p = any(on_p is not None for _, on_p, _ in blocks)
     pairs = kernel is not None and plan.same
     modal = np.zeros((steps + 1, k2))       # w interleaved, contiguous (+ the row q_e)
-    loads = np.zeros((steps, plan.load_map.shape[0]))
     if pairs:
         # the kernel writes w and copies p beside it: [w | p], one product per group
         joined = np.zeros((steps, k2 + (n_in if with_p else 0)))
         states, p_beside = joined[:, :k2], joined[:, k2:]
     else:
-        # a group with extra outputs: its product on the loads in place, that on w added
+        # the loads' sums or pairs; a group with extra outputs: its product on the loads in
+        # place, that on w added
+        loads = np.zeros((steps, plan.load_map.shape[0]))
         states, spare = modal, [np.empty((0, 0) if on_p is None else (steps, on_p.shape[1]))
                                 for _, on_p, _ in blocks]
     if kernel is not None:
