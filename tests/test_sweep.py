@@ -116,6 +116,23 @@ def test_batched_path_equals_reference_path(model, grid, indices):
             assert ra[k] == pytest.approx(rb[k], rel=1e-9), k
 
 
+def _rows_left_out(monkeypatch, designs: int) -> list[int]:
+    """A list that receives, per response evaluation of a chunk of ``designs`` designs, how
+    many of the evaluator's outputs it left out."""
+    from randvib.vehicle import realmodal
+
+    left_out: list[int] = []
+    real_call = realmodal.ResponseEvaluator.__call__
+
+    def spy(self, maps, **kw):
+        if maps.Q.shape[0] == designs:
+            left_out.append(self._out_shape[1] - maps.G.shape[1])
+        return real_call(self, maps, **kw)
+
+    monkeypatch.setattr(realmodal.ResponseEvaluator, "__call__", spy)
+    return left_out
+
+
 @pytest.mark.parametrize("model, grid, indices, dropped", [
     pytest.param("full_car", {"csf": [3e3, 9e3], "ksr": [3.5e6, 5e6]},
                  ["max.dlc", "tire_force_rms.FL", "body_accel_rms", "weighted_accel_rms",
@@ -132,17 +149,7 @@ def test_outputs_infinite_for_a_whole_chunk_are_not_evaluated(model, grid, indic
     products when they are infinite for every design of a chunk (the full car's 4 tire
     forces), and its indices still equal the reference path's (inf where it says inf). With
     undamped tires (ct = 0) in the chunk the rows are evaluated."""
-    from randvib.vehicle import realmodal
-
-    left_out = []           # per call on the chunk of 4 designs: outputs not evaluated
-    real_call = realmodal.ResponseEvaluator.__call__
-
-    def spy(self, maps, **kw):
-        if maps.Q.shape[0] == 4:
-            left_out.append(self._out_shape[1] - maps.G.shape[1])
-        return real_call(self, maps, **kw)
-
-    monkeypatch.setattr(realmodal.ResponseEvaluator, "__call__", spy)
+    left_out = _rows_left_out(monkeypatch, designs=4)
     kw = dict(indices=indices, coherence=rv.road.Isotropic(), progress=False,
               f=np.geomspace(0.01, 1000.0, 3000))
     sweep(model, grid, ROAD, 20.0, method="batched", **kw)     # band-limited: all finite
@@ -167,17 +174,7 @@ def test_a_seat_infinite_for_the_whole_chunk_still_gives_its_weighted_accelerati
     (its PSD grows at high frequency) but the Wk-weighted one is finite (Wk decays): the
     seat row stays in the products while other infinite rows are left out, and a_w equals
     the reference path's."""
-    from randvib.vehicle import realmodal
-
-    left_out = []
-    real_call = realmodal.ResponseEvaluator.__call__
-
-    def spy(self, maps, **kw):
-        if maps.Q.shape[0] == 2:
-            left_out.append(self._out_shape[1] - maps.G.shape[1])
-        return real_call(self, maps, **kw)
-
-    monkeypatch.setattr(realmodal.ResponseEvaluator, "__call__", spy)
+    left_out = _rows_left_out(monkeypatch, designs=2)
     road = rv.road.PowerLaw(1e-6, w=0.5)
     indices = ["weighted_accel_rms", "seat_accel_rms", "max.stroke_rms", "body_accel_rms"]
     kw = dict(indices=indices, progress=False, f=np.geomspace(0.01, 1000.0, 3000))
