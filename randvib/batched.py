@@ -528,8 +528,8 @@ class BatchedEvaluator:
         aw2 = Y[:, int(np.searchsorted(rows, seat))] ** 2 @ self.wk2 if seat is not None \
             else np.zeros(B)
         var[at_ends | at_modes] = np.inf
-        if self.weighted:  # Wk decays at both ends: only an undamped mode makes a_w infinite
-            aw2 = np.where(at_modes[:, self.j_seat], np.inf, aw2)
+        if seat is not None:  # Wk decays at both ends: only an undamped mode makes a_w infinite
+            aw2 = np.where(at_modes[:, seat], np.inf, aw2)
         statics = static_equilibrium(M, K, Kf, plan.dofs)
         static = np.einsum("bpn,bn->bp", Dq, statics.displacement)
         frequency = body_modes(M, K, plan.dofs).frequency if self.modes else None

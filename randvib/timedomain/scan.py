@@ -39,6 +39,7 @@ from itertools import pairwise
 
 import numpy as np
 
+from .._validate import check_finite_array
 from .compiled import INSTALL_HINT, available, pair_recursion_kernel, recursion_kernel
 
 __all__ = ["COND_MAX", "GROWTH_MAX", "ROUNDING_MAX", "ScanPlan", "run_scan", "run_scan_split",
@@ -506,7 +507,8 @@ def _blocked_chunk(plan: ScanPlan, loads, modal, flat, w, drive, ones, k: int) -
 
 class _FiniteRows:
     """Checks rows of the loads for NaN and inf as the scan reaches them, while they are in
-    cache (one bool buffer of a chunk, no pass of its own over the record)."""
+    cache (one bool buffer of a chunk, no pass of its own over the record); a bad row is
+    reported by :func:`~randvib._validate.check_finite_array`, as every other input."""
 
     def __init__(self, p: np.ndarray, name: str) -> None:
         self.p, self.name = p, name
@@ -514,13 +516,11 @@ class _FiniteRows:
 
     def check(self, start: int, stop: int) -> None:
         """Raise ValueError naming the loads and the first bad flat index in rows
-        ``start .. stop - 1``."""
+        ``start .. stop - 1`` (the rows before ``start`` were checked already)."""
         rows = self.p[start:stop]
         if self.mask.shape[0] < rows.shape[0]:
             self.mask = np.empty(rows.shape, bool)
         mask = self.mask[:rows.shape[0]]
         np.isfinite(rows, out=mask)
-        if not mask.all():
-            bad = int(np.flatnonzero(~mask.ravel())[0]) + start * self.p.shape[1]
-            raise ValueError(f"{self.name}: contains NaN or infinite values (first at flat "
-                             f"index {bad})")
+        if not mask.all():          # (the first bad value lies in these rows)
+            check_finite_array(self.name, self.p[:stop])
