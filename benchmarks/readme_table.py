@@ -27,6 +27,9 @@ ROWS = [
      "", "{:.2f}x"),
     ("frf_vs_control", "the same", "python-control, one MIMO `frequency_response`", "",
      "{:.1f}x"),
+    ("frf_core_vs_numpy_modal", "the same, randvib's core only: real modal form, evaluation, "
+     "PSDs and variances as the script computes them (no validation, divergence check, "
+     "`Spectrum` or ride indices)", "the same numpy modal script", "", "{:.2f}x"),
     ("frf_floor_ratio", "the same, time / floor",
      "floor: the real modal form's 2 GEMMs at this CPU's GEMM rate + the coherence "
      "evaluation", "<= 2", "{:.1f}"),
@@ -106,34 +109,47 @@ HOW = [
     "call, or not), which had moved this ratio between 0.8 and 1.5.",
     "",
     "Why the missed targets are missed, and how close the others are (measured on this "
-    "project's 2-core machine kind, GEMM rate 51–67 GFLOP/s between runs):",
+    "project's 2-core machine kind, GEMM rate 51–71 GFLOP/s between runs):",
     "",
-    "* **FRF floor**: the floor counts the two products at the GEMM rate of a 768³ product; "
-    "these products have inner dimensions 12 and 26 and run at 25–29 GFLOP/s in OpenBLAS "
-    "(0.5 ms, not 0.2), and with the complex reciprocals and scaling the evaluator alone is "
-    "0.9 ms (2.4x the floor). The rest of the 3.1–3.3 ms is some fifteen pieces of 0.02–0.4 ms "
-    "each (eigen-decomposition and real basis 0.4, stack of `[L; sL; s²L]` 0.17, divergence "
-    "check 0.25, ride indices 0.7 of which statics and body modes 0.23, cached excitation "
-    "0.12). The numpy script does the same algebra in complex arithmetic without those "
-    "checks and indices, at about the same time: within 2x of the floor, or 2x the script, "
-    "needs one compiled kernel for the whole pipeline, not numpy calls.",
-    "* **Newmark vs Numba** (met, at the edge under load: quick runs 1.54–1.61x idle, "
-    "1.42–1.60x loaded; 1.40x for the code before this change, back to back on the same "
-    "host): the textbook loop does ~200 multiply-adds per step in compiled scalar code "
+    "* **FRF vs the numpy script, and the floor** (both missed). The stages, timed in one "
+    "round with the script (7-DOF car, 4096 f, one BLAS thread): randvib's core, the "
+    "script's job done with randvib's algebra, takes 1.9–2.0 ms, 1.64–1.70x the script. It "
+    "is the cached road factor (0.08 ms: the cache key hashes the grid), the real modal "
+    "form (0.19 ms, of which the 14x14 eigen-decomposition 0.04), the stack "
+    "`[L; sL; s²L]` (0.11), the evaluator (0.80: its two products 0.22 and 0.30 ms, the "
+    "complex reciprocals 0.09, the scaling of the numerators 0.10, the rest Python) and "
+    "the PSDs (0.17). `rv.analyze` adds 0.3 ms to that without computing the PSDs (the "
+    "`Spectrum` computes them when asked): the validation, the divergence check (0.29 ms: "
+    "which variances are infinite in theory, read off the FRF on 20–30 far frequencies, "
+    "which the script does not know) and the `Spectrum`. The ride indices add 0.6 ms: the "
+    "PSDs, statics, body modes (0.07) and the indices' formulas. 2x the script would be "
+    "1.5 ms for all of it, less than the core alone takes. The floor counts the two "
+    "products at the GEMM rate of a 768³ product (68–71 GFLOP/s); with inner dimensions "
+    "12 and 22 they run at 25–30 GFLOP/s in OpenBLAS, so within 2x of the floor "
+    "(0.75 ms) is less than the evaluator alone. Measured and rejected: chunks of "
+    "256–4096 frequencies to keep the evaluator's work array in L2 (0.72–0.80 ms, no "
+    "gain), faster sums for the PSDs (the squares of a 1.5 MB factor take 0.14–0.22 ms "
+    "in every numpy form tried). Meeting either target needs one compiled kernel for the "
+    "whole pipeline, not faster numpy calls.",
+    "* **Newmark vs Numba** (met: quick runs 1.62–1.66x idle and 1.59–1.63x loaded on the "
+    "host of the table, 1.54–1.61x and 1.42–1.60x on a busier one; 1.40x for the code "
+    "before the outputs were split, back to back on one host): the textbook loop does "
+    "~200 multiply-adds per step in compiled scalar code "
     "(~107 ns per step at 2e5 steps). randvib's compiled path takes 66–78 ns per step: "
     "the loads in as one product per chunk, the compiled recursion (which also adds the "
     "load pairs and copies the loads beside the modal states), `u`, `v` and `a` out by "
     "one product each, and ~1–2 ms of checks and set-up per call (eigen-decomposition, "
     "plan, the chunk-wise NaN check) with the caches cold. The record is memory-bound: "
-    "34 MB of outputs written per call, as by the baseline. Before this change the one "
+    "34 MB of outputs written per call, as by the baseline. Before the split the one "
     "(nt, 21) output array (33.6 MB) lay just above glibc's largest heap threshold "
     "(32 MiB, where the benchmark pins it) and came as fresh pages at every call (measured "
     "17.5–18.2 ms at 199,000 steps, 22.3–23.5 ms at 200,000); three arrays of 11 MB are "
     "reused from the heap. Numpy only, the blocked scan's scalings and cumulative sums "
     "take the recursion's place (0.95–1.05x).",
-    "* **Sweep vs batched numpy** (met: quick runs 3.41–4.00x; 3.13x for the code before "
-    "this change on the same host): with the allocator pinned the baseline no longer "
-    "page-faults on its temporaries. randvib's 0.28–0.33 ms per design are mostly the "
+    "* **Sweep vs batched numpy** (met: quick runs 3.42–3.75x idle and 3.47–3.81x loaded; "
+    "3.13x for the code before the outputs infinite for every design were left out, back "
+    "to back on one host): with the allocator pinned the baseline no longer "
+    "page-faults on its temporaries. randvib's 0.27–0.33 ms per design are mostly the "
     "response products, then the divergence check (20 far frequencies per design, which "
     "the baseline does not make) and the eigen-decompositions; the outputs infinite for "
     "every design of a chunk (here the four tire forces: tire damping on a road without "
@@ -167,7 +183,10 @@ def _describe(name: str, s: dict) -> str:
             f"GEMM rate {s.get('gemm_gflops', float('nan')):.0f} GFLOP/s, floor "
             f"{s.get('floor_mflop', float('nan')):.1f} MFLOP = "
             f"{s.get('frf_floor_ms', float('nan')):.2f} ms, randvib "
-            f"{s.get('frf_ms', float('nan')):.2f} ms")
+            f"{s.get('frf_ms', float('nan')):.2f} ms (in a round of its stages: core "
+            f"{s.get('frf_core_ms', float('nan')):.2f}, `analyze` "
+            f"{s.get('frf_analyze_ms', float('nan')):.2f}, with ride indices "
+            f"{s.get('frf_pipeline_ms', float('nan')):.2f} ms)")
 
 
 def section(runs: dict[str, dict]) -> str:

@@ -12,7 +12,7 @@ import numpy as np
 from baselines.common import RIDE_OUTPUTS, output_maps, stats_from_psd
 
 
-def _psd(Y: np.ndarray) -> np.ndarray:
+def psd(Y: np.ndarray) -> np.ndarray:
     """``sum_t |Y_pt|²`` (p, nf) from Y (p, T, nf)."""
     return np.einsum("ptf,ptf->pf", Y.real, Y.real) + np.einsum("ptf,ptf->pf", Y.imag, Y.imag)
 
@@ -28,7 +28,7 @@ def batched_solve(car, f, L):
     sq = s[:, None, None] * q
     Y = (Dq @ q + Dv @ sq + Da @ (s[:, None, None] * sq)
          + np.einsum("pk,ktf->fpt", Ex, L) + s[:, None, None] * np.einsum("pk,ktf->fpt", Ev, L))
-    return stats_from_psd(f, _psd(np.transpose(Y, (1, 2, 0))))
+    return stats_from_psd(f, psd(np.transpose(Y, (1, 2, 0))))
 
 
 def numpy_modal(car, f, L):
@@ -50,7 +50,7 @@ def numpy_modal(car, f, L):
     # q = V_top z, q' = V_bot z, q'' = s q' = V_bot (s z)
     Y = (Dq @ V[:n] + Dv @ Vb) @ z + (Da @ Vb) @ (z.reshape(2 * n, T, nf) * s).reshape(
         2 * n, T * nf) + Ex @ Lf + Ev @ sL
-    return stats_from_psd(f, _psd(Y.reshape(len(RIDE_OUTPUTS), T, nf)))
+    return stats_from_psd(f, psd(Y.reshape(len(RIDE_OUTPUTS), T, nf)))
 
 
 def control_statespace(car):
@@ -65,4 +65,4 @@ def control_mimo(sys, f, L):
     resp = sys.frequency_response(w)
     H = np.asarray(resp.complex) * (1j * w)                            # (p, N, nf)
     Y = np.einsum("pjf,jtf->ptf", H, L)
-    return stats_from_psd(f, _psd(Y))
+    return stats_from_psd(f, psd(Y))
