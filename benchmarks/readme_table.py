@@ -101,7 +101,10 @@ HOW = [
     "* **Excitation**: the road excitation is cached by the values of (road, grid, speed, "
     "wheels, coherence); the isotropic coherence integral by the road's shape (ISO 8608 "
     "classes share it, and mirrored track pairs are one: the default report computes 20 "
-    "integrals, not 90).",
+    "integrals, not 90). A power law without `n_max` (any `w`, with or without `n_min`) "
+    "takes the closed form `2^(1-nu)/Gamma(nu) x^nu K_nu(x)`, `nu = w/2`, not the "
+    "integral, whose nodes grow with the grid's top (a 2000-point grid to 1 kHz at 20 m/s "
+    "on a road with `n_min`: 3 s before, 0.5 ms now).",
     "* **Timing**: each FRF ratio is its own round-robin pair (randvib and one baseline in "
     "turn), and glibc's allocator is pinned for the whole run (arrays below 32 MiB from "
     "the heap, never trimmed): with its adaptive default the numpy modal script took 3.3 "

@@ -61,6 +61,8 @@ REFERENCES: dict[str, str] = {
     "heath1987": 'A. N. Heath (1987), "Application of the isotropic road roughness assumption", '
                  "Journal of Sound and Vibration 115(1):131–144.",
     "gillespie1992": "T. D. Gillespie (1992), Fundamentals of Vehicle Dynamics, SAE.",
+    "gradshteyn2007": "I. S. Gradshteyn, I. M. Ryzhik (2007), Table of Integrals, Series, and "
+                      "Products, 7th ed., Academic Press.",
     "chrono": "Project Chrono, RandomSurfaceTerrain (vehicle module), projectchrono.org.",
     # ---- human response to vibration
     "fairley1989": 'T. E. Fairley, M. J. Griffin (1989), "The apparent mass of the seated human '

@@ -77,6 +77,67 @@ def test_heath_general_power_law_limits():
     assert np.all(np.diff(g) < 0) and g[-1] == pytest.approx(0.0, abs=1e-6)
 
 
+def _isotropic_power_law_reference(n: float, B: float, w: float) -> float:
+    """The coherence of an isotropic surface whose profiles fall as n^-w, from its 2-D
+    spectrum ~ (n² + eta²)^-(w+1)/2: its cosine transform across the tracks over its
+    integral (scipy's QAWF and QAGI quadratures, not Heath's form)."""
+    from scipy import integrate
+
+    mu = 0.5 * (w + 1.0)
+    total = integrate.quad(lambda e: (n * n + e * e) ** -mu, 0.0, np.inf, epsabs=0.0,
+                           epsrel=1e-13)[0]
+    cross = integrate.quad(lambda e: (n * n + e * e) ** -mu, 0.0, np.inf, weight="cos",
+                           wvar=2.0 * np.pi * B, epsabs=1e-12 * total, limlst=200)[0]
+    return cross / total
+
+
+@pytest.mark.reference(
+    source="Gradshteyn & Ryzhik 3.771.2 [gradshteyn2007], checked by quadrature of the "
+           "isotropic spectrum",
+    quantity="isotropic coherence of a power-law road of any w, with or without n_min",
+    tolerance="atol 1e-9 (closed form), 1e-6 (Heath's integral)")
+@pytest.mark.parametrize("w", [1.5, 2.0, 2.5, 3.0])
+@pytest.mark.parametrize("B", [0.9, 1.8])
+def test_power_law_coherence_closed_form(w, B):
+    """gamma = 2^(1-nu)/Gamma(nu) x^nu K_nu(x), nu = w/2: equal to an independent quadrature
+    of the isotropic spectrum, and to randvib's numerical Heath integral, with and without
+    n_min (above n_min the integrand never reads the PSD below it); 0 below n_min."""
+    import warnings
+
+    n = np.array([0.012, 0.05, 0.2, 0.6, 2.0])
+    reference = [_isotropic_power_law_reference(x, B, w) for x in n]
+    for road in (PowerLaw(1e-4, w=w), PowerLaw(3e-5, w=w, n_min=0.011)):
+        closed = Isotropic()(n, B, road)
+        np.testing.assert_allclose(closed, reference, rtol=0, atol=1e-9)
+        numeric = Isotropic(method="numeric")(n, B, road)
+        np.testing.assert_allclose(closed, numeric, rtol=0, atol=1e-6)
+    below = np.array([0.0, 0.005, 0.0109])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")            # (no overflow or underflow warnings)
+        for method in ("auto", "numeric"):
+            got = Isotropic(method=method)(below, B, PowerLaw(1e-4, w=w, n_min=0.011))
+            assert got.tolist() == [1.0, 0.0, 0.0]
+        ends = Isotropic()(np.array([1e-300, 1e-12, 50.0, 1e5]), B, PowerLaw(1e-4, w=w))
+    np.testing.assert_allclose(ends, [1.0, 1.0, 0.0, 0.0], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("road", [ISO8608("C", n_min=0.011), PowerLaw(1e-4, w=3.0),
+                                  PowerLaw(1e-4, w=2.5, n_min=0.02)])
+def test_power_law_without_n_max_takes_no_numerical_integral(road, monkeypatch):
+    """A power law without n_max costs no quadrature, however far the grid reaches: the
+    numerical integral's nodes grow as 20 max(n) (measured before the closed form served
+    roads with n_min: 3 s for a 2000-point grid to 1 kHz at 20 m/s, 154 s to 100 kHz). A
+    band-limited road still takes the integral."""
+    def refuse(*args):
+        raise AssertionError("the numerical integral ran")
+
+    monkeypatch.setattr(Isotropic, "_numeric", refuse)
+    g = Isotropic()(np.geomspace(0.02, 5e4, 2000), 1.8, road)
+    assert np.all(np.isfinite(g)) and g[0] > 0.5 and g[-1] == 0.0
+    with pytest.raises(AssertionError, match="numerical integral ran"):
+        Isotropic()(np.array([0.05, 1.0]), 1.8, ISO8608("C", n_min=0.011, n_max=2.83))
+
+
 def test_empirical_chen2019_reconstruction():
     B = 1.8
     model = Empirical()
@@ -320,10 +381,11 @@ def test_track_matrix_reuses_mirrored_separations():
                                np.geomspace(0.02, 30.0, 300)],  # full chunks of 16 MB
                          ids=["few rows", "one row", "full chunks"])
 def test_isotropic_integral_memory_estimate_bounds_its_peak(n, monkeypatch):
-    """The memory guard of the numerical isotropic integral (a road with n_min has no closed
-    form) counts what the integral really holds: tracemalloc's peak stays below the
-    estimate, and the estimate within 2x of it (a guard that refuses work that would fit
-    is no better than one that lets through work that will not)."""
+    """The memory guard of the numerical isotropic integral (taken by ``method="numeric"``;
+    a power law with n_min has a closed form) counts what the integral really holds:
+    tracemalloc's peak stays below the estimate, and the estimate within 2x of it (a guard
+    that refuses work that would fit is no better than one that lets through work that
+    will not)."""
     import tracemalloc
 
     from randvib.road import coherence as coherence_module
@@ -334,7 +396,7 @@ def test_isotropic_integral_memory_estimate_bounds_its_peak(n, monkeypatch):
     road = ISO8608("C", n_min=0.011)
     tracemalloc.start()
     try:
-        Isotropic()(n, 1.8, road)
+        Isotropic(method="numeric")(n, 1.8, road)
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
@@ -351,6 +413,7 @@ def test_isotropic_integral_too_large_is_refused_up_front():
     rv.set_memory_limit("100 MB")
     try:
         with pytest.raises(WorkTooLargeError, match=r"n: the isotropic coherence integral"):
-            Isotropic()(np.array([0.05, 5e4]), 1.8, ISO8608("C", n_min=0.011))
+            Isotropic(method="numeric")(np.array([0.05, 5e4]), 1.8,
+                                        ISO8608("C", n_min=0.011))
     finally:
         rv.set_memory_limit(None)

@@ -204,9 +204,19 @@ class Isotropic(Coherence):
     half a Bessel period wide beyond, up to ``eta_max`` [cycles/m], plus the leading
     asymptotic tail term ``Gd(r_max) J0(2 pi B eta_max) / (2 pi B)``. A band-limited PSD
     (``n_max``) is integrated exactly up to its edge ``eta = sqrt(n_max² - n²)``, where the
-    integrand jumps to zero (no tail term). For a pure power law with
-    ``w = 2`` the closed form is ``gamma = Omega B K1(Omega B)`` (``Omega = 2 pi n``), which is
-    used directly unless ``method="numeric"``. The numerical integrals are kept in
+    integrand jumps to zero (no tail term). For a power law ``Gd ~ n^-w`` without ``n_max``
+    the integral has the closed form
+
+    ``gamma = 2^(1 - nu) / Gamma(nu) x^nu K_nu(x)``,  ``nu = w / 2``,  ``x = Omega B``
+
+    (``Omega = 2 pi n``; ``K_nu`` the modified Bessel function of the second kind): the
+    isotropic surface's 2-D spectrum goes as ``(n² + eta²)^-(w + 1)/2``, whose cosine
+    transform across the tracks is Gradshteyn & Ryzhik's 3.771.2 [gradshteyn2007]. For
+    ``w = 2`` it is ``Omega B K1(Omega B)``. An ``n_min`` does not change it where the PSD is
+    not zero (Heath's integrand reads the PSD at ``sqrt(n² + eta²) >= n`` only), so it is
+    used for such roads too, unless ``method="numeric"``; the numerical integral, whose
+    nodes grow with the largest ``n``, is left to other shapes and to band-limited
+    (``n_max``) roads. The numerical integrals are kept in
     :data:`ISOTROPIC_CACHE` by the values of the road's *shape* (gamma does not depend on the
     PSD's level: ISO 8608 classes A to H share one entry), the separation and ``n``;
     ``ISOTROPIC_CACHE.clear()`` empties it.
@@ -228,6 +238,15 @@ class Isotropic(Coherence):
     >>> g = Isotropic()(np.array([0.01, 0.1, 1.0]), 1.8, ISO8608("C"))
     >>> [round(float(x), 4) for x in g]
     [0.9821, 0.5484, 0.0001]
+
+    A road falling as ``n^-2.5`` from ``n_min`` up: the closed form equals the numerical
+    integral (to its 1e-6 accuracy):
+
+    >>> from randvib.road import PowerLaw
+    >>> road, n = PowerLaw(1e-4, w=2.5, n_min=0.011), np.array([0.05, 0.2, 1.0])
+    >>> closed, numeric = Isotropic()(n, 1.8, road), Isotropic(method="numeric")(n, 1.8, road)
+    >>> [round(float(x), 4) for x in closed], float(np.abs(closed - numeric).max()) < 1e-6
+    ([0.8534, 0.2844, 0.0001], True)
     """
 
     def __init__(self, road: RoadPSD | None = None, *, method: str = "auto",
@@ -250,14 +269,11 @@ class Isotropic(Coherence):
         if model is None:
             raise ValueError("road: Isotropic coherence needs the road PSD model")
         B = abs(sep)
-        if (self.method == "auto" and isinstance(model, PowerLaw) and model.w == 2.0
-                and model.n_min is None and model.n_max is None):
-            x = _TWO_PI * n * B
-            out = np.ones(n.shape)
-            pos = x > 0
-            out[pos] = x[pos] * special.k1(x[pos])
-            return out
-        key = (type(self), model.shape_key(), float(B), self.eta_max, n)
+        shape = model.shape_key()
+        if (self.method == "auto" and isinstance(shape, tuple) and shape[0] == "power law"
+                and model.n_max is None):
+            return _power_law_coherence(n, B, model)
+        key = (type(self), shape, float(B), self.eta_max, n)
         return np.array(ISOTROPIC_CACHE.get(key, lambda: self._numeric(n, B, model)))
 
     @staticmethod
@@ -326,6 +342,32 @@ class Isotropic(Coherence):
                     integral += (g_part * special.j1(c * e) * half * _GL_W).sum(axis=1)
                 res[sub] = 1.0 - c * integral / gd_n[sub]
         return np.clip(res, -1.0, 1.0).reshape(n.shape)
+
+
+def _power_law_coherence(n: np.ndarray, B: float, model: PowerLaw) -> np.ndarray:
+    """Heath's integral in closed form for a power law ``Gd ~ n^-w`` without ``n_max``:
+    ``gamma = 2^(1 - nu) / Gamma(nu) x^nu K_nu(x)``, ``nu = w / 2``, ``x = 2 pi n B``.
+
+    An ``n_min`` changes nothing where the PSD is not zero: the integrand reads the PSD at
+    ``sqrt(n² + eta²) >= n``, where it is the unbounded law. Below ``n_min`` (a zero PSD) the
+    coherence is 0, and 1 at ``n = 0``, as the numerical integral gives."""
+    nu = 0.5 * model.w
+    x = _TWO_PI * n * B
+    out = np.ones(n.shape)
+    pos = x > 0
+    xp = x[pos]
+    if nu == 1.0:                           # w = 2: Omega B K1(Omega B)
+        g = xp * special.k1(xp)
+    else:                                   # in logarithms: x^nu K_nu(x) of a tiny x
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            log_g = ((1.0 - nu) * np.log(2.0) - special.gammaln(nu) + nu * np.log(xp)
+                     + np.log(special.kve(nu, xp)) - xp)
+        # (kve overflows only where x is so small that gamma is 1 to far below round-off)
+        g = np.where(np.isfinite(log_g), np.exp(np.minimum(log_g, 0.0)), 1.0)
+    out[pos] = g
+    if model.n_min is not None:
+        out[(n > 0) & (np.asarray(model(n), dtype=float) <= 0)] = 0.0
+    return np.clip(out, -1.0, 1.0)
 
 
 class Parkhilovskii(Coherence):
