@@ -9,6 +9,7 @@ the submodule, and so does this one.
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import sys
 import types
 
@@ -25,9 +26,17 @@ class _Package(types.ModuleType):
         super().__setattr__(name, value)
 
 
+def _has_submodule(package: str, name: str) -> bool:
+    try:
+        return importlib.util.find_spec(f"{package}.{name}") is not None
+    except (ImportError, ValueError):     # (a module in sys.modules without a spec)
+        return False
+
+
 def install(package: str, table: dict, function_over_module=()) -> None:
     """Make the names of ``table`` (``name -> (module, attribute or None)``, modules
-    relative to ``package``) attributes of ``package`` imported on first access."""
+    relative to ``package``) attributes of ``package`` imported on first access, and any
+    public submodule of ``package`` (a name not starting with ``_``) too."""
     mod = sys.modules[package]
     mod.__dict__["_FUNCTION_OVER_MODULE"] = frozenset(function_over_module)
 
@@ -35,7 +44,11 @@ def install(package: str, table: dict, function_over_module=()) -> None:
         try:
             module, attr = table[name]
         except KeyError:
-            raise AttributeError(f"module {package!r} has no attribute {name!r}") from None
+            # a public submodule not in the table (``rv.iso2631``, ``rv.comfort``) imports
+            # on first access too, as it would after ``import randvib.iso2631``
+            if name.startswith("_") or not _has_submodule(package, name):
+                raise AttributeError(f"module {package!r} has no attribute {name!r}") from None
+            module, attr = name, None
         target = importlib.import_module(f".{module}", package)
         value = target if attr is None else getattr(target, attr)
         setattr(mod, name, value)          # later look-ups skip __getattr__

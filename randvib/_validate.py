@@ -55,6 +55,9 @@ def check_finite_array(name: str, value, *, ndim: int | None = None, dtype=float
                        finite: bool = True) -> np.ndarray:
     """Return ``value`` as an array; raise ``ValueError`` on NaN/inf (unless ``finite`` is
     False: the caller checks them itself) or a wrong rank."""
+    if np.dtype(dtype).kind == "f" and np.iscomplexobj(value):
+        # (numpy would drop the imaginary parts with only a ComplexWarning)
+        raise TypeError(f"{name}: must be real, got complex values")
     try:
         arr = np.asarray(value, dtype=dtype)
     except (TypeError, ValueError) as exc:
@@ -76,13 +79,14 @@ def as_frequency_grid(f, name: str = "f", *, allow_zero: bool = True) -> np.ndar
         raise ValueError(f"{name}: must contain at least one frequency")
     if np.any(arr < 0) or (not allow_zero and np.any(arr == 0)):
         bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{name}: frequencies must be {bound}, got min {arr.min()!r}")
+        raise ValueError(f"{name}: frequencies must be {bound}, got min "
+                         f"{float(arr.min())!r}")
     steps = np.diff(arr)
     if np.any(steps <= 0):
         i = int(np.flatnonzero(steps <= 0)[0])
         raise ValueError(
-            f"{name}: must be strictly increasing, but {name}[{i}]={arr[i]!r} "
-            f"and {name}[{i + 1}]={arr[i + 1]!r}"
+            f"{name}: must be strictly increasing, but {name}[{i}]={float(arr[i])!r} "
+            f"and {name}[{i + 1}]={float(arr[i + 1])!r}"
         )
     return arr
 
@@ -104,8 +108,8 @@ def check_square_symmetric(name: str, matrix, *, symmetric: bool = True,
         if asym > rtol * scale:
             i, j = np.unravel_index(np.argmax(np.abs(arr - arr.T)), arr.shape)
             raise ValueError(
-                f"{name}: must be symmetric, but {name}[{i},{j}]={arr[i, j]!r} "
-                f"!= {name}[{j},{i}]={arr[j, i]!r}"
+                f"{name}: must be symmetric, but {name}[{i},{j}]={float(arr[i, j])!r} "
+                f"!= {name}[{j},{i}]={float(arr[j, i])!r}"
             )
     return arr
 

@@ -551,6 +551,7 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     if not isinstance(road, RoadPSD):
         raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
     v = check_speed(speed)
+    default = f is None
     if f is None:
         # cover the road's band at this speed too (down to n_min v, up to 1 kHz)
         top = default_f_max(vehicle)
@@ -561,7 +562,8 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     else:
         f = as_frequency_grid(f)
     _check_analysis_memory(vehicle, f.size, outputs)
-    check_input_coverage(road, f, v)
+    check_input_coverage(road, f, v, default_grid=default)
+    vehicle.check_stable(outputs)      # (its real modal form is the one analysed below)
     coherence = FullyCorrelated() if coherence is None else coherence
     S_in = excitation(road, f, v, vehicle.wheel_positions, coherence=coherence)
     Y = modal_response_factor(vehicle, f, S_in.factor, outputs)

@@ -520,7 +520,8 @@ def response_divergences(vehicle, road, coherence, speed: float,
     return out
 
 
-def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int = 3) -> None:
+def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int = 3,
+                         default_grid: bool = False) -> None:
     """Raise if the grid has fewer than ``min_points`` frequencies inside a band-limited
     road's band; warn if it covers < 1 % of its input variance.
 
@@ -537,6 +538,8 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
         Speed [m/s].
     min_points : int
         Fewest grid points required inside the road's band.
+    default_grid : bool
+        ``f`` is the default grid (the message then says so: the user gave none).
 
     Raises
     ------
@@ -561,11 +564,15 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
     band = f"{f_lo:.3g}–{f_hi:.3g} Hz at {speed:.4g} m/s"
     inside = int(np.count_nonzero((f >= f_lo) & (f <= f_hi)))
     if inside < min(min_points, f.size):
-        where = "lies outside" if inside == 0 else f"has only {inside} point(s) inside"
-        raise ValueError(f"f: the grid {f[0]:.4g}–{f[-1]:.4g} Hz {where} the road's band "
+        apart = f[-1] < f_lo or f[0] > f_hi
+        where = "lies outside" if apart else f"has {inside} point(s) inside"
+        grid = "the default grid" if default_grid else "the grid"
+        advice = ("the default grid stops at 1 kHz: give a grid that covers the band, or "
+                  "check the speed" if default_grid else
+                  "give a grid with points across the band (or leave f to the default)")
+        raise ValueError(f"f: {grid} {f[0]:.4g}–{f[-1]:.4g} Hz {where} the road's band "
                          f"{band} (n = {lo}–{hi} cycles/m): the responses would be 0 or "
-                         "meaningless; give a grid that covers the band (or leave f to the "
-                         "default)")
+                         f"meaningless; {advice}")
     if lo is None or hi is None or f.size < 2:
         return
     covered = road.variance(max(lo, f[0] / speed), min(hi, f[-1] / speed)) if \

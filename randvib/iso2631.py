@@ -176,18 +176,26 @@ def comfort_reaction(aw: float) -> str:
     Parameters
     ----------
     aw : float
-        Overall frequency-weighted acceleration (vibration total value) [m/s²].
+        Overall frequency-weighted acceleration (vibration total value) [m/s²], >= 0
+        (``inf``, a variance infinite in theory, is extremely uncomfortable).
 
     Returns
     -------
     str
         One of the labels of :data:`COMFORT_SCALE`.
 
+    Raises
+    ------
+    ValueError
+        If ``aw`` is NaN or negative.
+
     Examples
     --------
     >>> comfort_reaction(0.9)
     'fairly uncomfortable'
     """
+    if aw != math.inf:
+        aw = check_nonnegative("aw", aw)
     for limit, label in COMFORT_SCALE:
         if aw < limit:
             return label

@@ -21,12 +21,13 @@
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
 
-from ._validate import as_frequency_grid
+from ._validate import as_frequency_grid, check_finite_array
 from .analysis import AnalysableModel, Analysis, analyze
 from .fatigue.index import DamageSettings
 from .indices import (
@@ -117,7 +118,7 @@ def weighted_rms(f, psd, name: str = "Wk") -> float:
     Raises
     ------
     ValueError
-        For a bad grid or a ``psd`` of another shape.
+        For a bad grid, or a ``psd`` of another shape, with NaN or inf, or negative.
 
     Examples
     --------
@@ -136,9 +137,12 @@ def weighted_rms(f, psd, name: str = "Wk") -> float:
     True
     """
     f = as_frequency_grid(f)
-    g = np.asarray(psd, dtype=float)
+    g = check_finite_array("psd", psd)
     if g.shape != f.shape:
         raise ValueError(f"psd: expected shape {f.shape}, got {g.shape}")
+    if g.size and g.min() < 0:
+        k = int(np.argmin(g))
+        raise ValueError(f"psd: a PSD is never negative, got psd[{k}]={float(g[k])!r}")
     return float(np.sqrt(np.trapezoid(np.abs(weighting(name, f)) ** 2 * g, f)))
 
 
@@ -164,7 +168,8 @@ class RideIndices:
     weighted_at : str
         Where ``a_w`` is taken: ``"seat"`` or ``"body"``.
     comfort : str
-        ISO 2631-1 Annex C reaction to ``a_w``.
+        ISO 2631-1 Annex C reaction to ``a_w`` (``"n/a"`` when the model has no
+        acceleration output to weigh).
     stroke_rms, static_sag : dict of str to float
         Per stroke: RMS stroke and static sag [m].
     tire_force_rms, static_load : dict of str to float
@@ -354,7 +359,7 @@ class RideIndices:
         aw = values["weighted_accel_rms"]
         return cls(vehicle=res.vehicle.name, road=repr(res.road), speed=res.speed,
                    weighted_at=(seat or "body.accel").split(".")[0],
-                   comfort=comfort_reaction(aw if aw is not None else float("nan")),
+                   comfort="n/a" if aw is None or math.isnan(aw) else comfort_reaction(aw),
                    **{k: v for k, v in values.items() if k != "speed"})
 
 

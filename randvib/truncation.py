@@ -132,9 +132,10 @@ def truncation_message(label: str, f: np.ndarray, share: float, upper: float,
         The frequency grid [Hz].
     share : float
         Share of the variance outside the grid, in [0, 1] (1: a tail that does not
-        integrate).
+        integrate, or a tail estimate at least the variance on the grid).
     upper, lower : float
-        Fitted log-log slopes at the top and bottom of the grid.
+        Fitted log-log slopes at the top and bottom of the grid (NaN: no trend fitted);
+        a tail does not integrate where ``upper >= -1`` or ``lower <= -1``.
 
     Returns
     -------
@@ -147,15 +148,35 @@ def truncation_message(label: str, f: np.ndarray, share: float, upper: float,
     >>> import numpy as np
     >>> print(truncation_message("body.accel", np.array([0.5, 20.0]), 0.03, -4.0, 1.0))
     ... # doctest: +NORMALIZE_WHITESPACE
-    body.accel: the frequency grid 0.5–20 Hz covers about 97.0 % of its variance
-    (3.0 % lies outside); widen the grid
+    body.accel: the frequency grid 0.5–20 Hz covers about 97.0 % of its variance (3.0 %
+    lies outside), judged by the trend of its PSD at the ends (log-log slope -4.00 at the
+    top, 1.00 at the bottom; a resonance beyond the grid would add to that); widen the grid
+
+    A tail estimate larger than the variance on the grid is not a tail that does not
+    integrate (it was reported as "does not integrate below the grid (slope nan)"):
+
+    >>> print(truncation_message("tire.W.force", np.array([0.05, 15.0]), 1.0, -1.05,
+    ...                          float("nan")))  # doctest: +NORMALIZE_WHITESPACE
+    tire.W.force: by the trend of its PSD at the ends of the frequency grid 0.05–15 Hz
+    (log-log slope -1.05 at the top), more of its variance lies outside the grid than on
+    it; widen the grid
     """
     grid = f"{f[0]:.3g}–{f[-1]:.3g} Hz"
-    if share >= 1.0:
-        which = "above" if not (upper < -1.0) else "below"
+    diverges = {"above": bool(upper >= -1.0), "below": bool(lower <= -1.0)}   # (NaN: no)
+    if any(diverges.values()):
+        which = "above" if diverges["above"] else "below"
         slope = upper if which == "above" else lower
         return (f"{label}: its PSD does not integrate {which} the grid {grid} (log-log "
                 f"slope {slope:.2f} there), so the variance depends on where the grid ends; "
-                "widen the grid or, for a road input, band-limit the road (n_min/n_max)")
+                "widen the grid or, for a road without band limits, band-limit the road "
+                "(n_min/n_max)")
+    ends = ", ".join(f"{s:.2f} at the {w}" for s, w in ((upper, "top"), (lower, "bottom"))
+                     if np.isfinite(s)) or "no trend fitted"
+    if share >= 1.0:
+        return (f"{label}: by the trend of its PSD at the ends of the frequency grid {grid} "
+                f"(log-log slope {ends}), more of its variance lies outside the grid than "
+                "on it; widen the grid")
     return (f"{label}: the frequency grid {grid} covers about {100 * (1 - share):.1f} % of "
-            f"its variance ({100 * share:.1f} % lies outside); widen the grid")
+            f"its variance ({100 * share:.1f} % lies outside), judged by the trend of its PSD "
+            f"at the ends (log-log slope {ends}; a resonance beyond the grid would add to "
+            "that); widen the grid")

@@ -181,7 +181,9 @@ def test_moments_and_rates_of_a_divergent_signal_are_their_limits():
     ([5.0], 20.0, "1 frequency cannot integrate"),            # reproduction: rms was 0.0
     (np.linspace(100.0, 200.0, 50), 20.0, "lies outside the road's band"),
     (np.geomspace(0.05, 80.0, 500), 1e-9, "lies outside the road's band"),
-    (None, 1e12, "lies outside the road's band"),
+    (None, 1e12, "the default grid .* lies outside the road's band .* check the speed"),
+    # a grid that spans the band without a point in it does not lie outside it
+    ([0.0, 100.0], 20.0, r"the grid 0–100 Hz has 0 point\(s\) inside the road's band"),
 ])
 def test_reproduction_grids_that_miss_the_road_are_errors(f, speed, match):
     with pytest.raises(ValueError, match=match):

@@ -138,6 +138,17 @@ def test_annex_c_overlapping_bands(aw, expected):
     assert comfort_reactions(aw) == expected
 
 
+@pytest.mark.parametrize("bad", [float("nan"), -0.5])
+def test_comfort_reaction_refuses_nan_and_negative(bad):
+    """(NaN read as "extremely uncomfortable" and -0.5 as "not uncomfortable".)"""
+    with pytest.raises(ValueError, match=r"aw: must be >= 0"):
+        iso2631.comfort_reaction(bad)
+
+
+def test_comfort_reaction_of_an_infinite_aw_is_the_top_band():
+    assert iso2631.comfort_reaction(float("inf")) == "extremely uncomfortable"
+
+
 def test_vibration_total_value_factors():
     """Clause 7.2.3 (health): kx = ky = 1.4, kz = 1; clause 8.2.2 (seat, comfort):
     rx 0.63, ry 0.40, rz 0.20 m/rad."""

@@ -49,6 +49,23 @@ def test_functions_named_like_modules_stay_functions():
     assert isinstance(rv.road.iri, types.FunctionType) and rv.road.iri.__name__ == "iri"
 
 
+@pytest.mark.parametrize("name", ["iso2631", "comfort", "indices", "optimize", "pareto",
+                                  "estimate", "constraints", "duty_cycle"])
+def test_public_submodules_resolve_in_a_fresh_interpreter(name):
+    """``rv.iso2631.weighting`` (as the guide writes it) works without importing the
+    submodule first; private modules stay hidden."""
+    out = subprocess.run([sys.executable, "-c", f"import randvib as rv\nprint(rv.{name}.__name__)"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == [f"randvib.{name}"]
+
+
+def test_private_submodules_are_not_attributes():
+    out = subprocess.run([sys.executable, "-c", "import randvib as rv\nrv._budget"],
+                         capture_output=True, text=True)
+    assert "AttributeError" in out.stderr
+
+
 def test_unknown_name_is_an_attribute_error():
     with pytest.raises(AttributeError, match="no_such_name"):
         _ = rv.no_such_name

@@ -105,6 +105,10 @@ def test_equilibrium_holds_at_every_step():
     (dict(load=np.full((10, 1), np.nan)), "load: contains NaN"),
     (dict(load=np.zeros((10, 2))), "load: expected shape"),
     (dict(scheme="central"), "scheme"),
+    # (a negative mass ran to |u| = 3e13; a singular one raised numpy's LinAlgError)
+    (dict(M=[[-1.0]]), r"M: must be positive definite .* smallest eigenvalue -1"),
+    (dict(M=np.diag([1.0, 0.0]), C=np.eye(2), K=np.eye(2), load=np.zeros((10, 2))),
+     r"M: must be positive definite .* smallest eigenvalue 0"),
 ])
 def test_bad_input(kwargs, match):
     args = dict(M=[[1.0]], C=[[0.1]], K=[[10.0]], load=np.zeros((10, 1)), dt=0.01)

@@ -47,6 +47,26 @@ def test_weighted_rms_of_a_sinusoid():
                                                      rel=1e-6)
 
 
+@pytest.mark.parametrize("psd, match", [
+    (np.r_[np.ones(9), np.nan], r"psd: contains NaN"),
+    (-np.ones(10), r"psd: a PSD is never negative, got psd\[0\]=-1\.0"),
+    (np.ones(9), r"psd: expected shape \(10,\)"),
+])
+def test_weighted_rms_refuses_a_bad_psd(psd, match):
+    """(A NaN gave a NaN a_w, a negative PSD numpy's 'invalid value in sqrt'.)"""
+    with pytest.raises(ValueError, match=match):
+        weighted_rms(np.geomspace(1.0, 10.0, 10), psd, "Wk")
+
+
+def test_ride_indices_of_a_model_without_accelerations_have_no_comfort_reaction():
+    """(A missing a_w was passed on as NaN and read as "extremely uncomfortable".)"""
+    res = rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011,
+                                                                n_max=2.83), 20.0,
+                     outputs=["stroke.W", "tire.W.force"])
+    ri = rv.RideIndices.from_analysis(res)
+    assert ri.weighted_accel_rms is None and ri.comfort == "n/a"
+
+
 @pytest.mark.parametrize("s", [0.05, 0.2, 0.5])
 def test_fourth_power_damage_factor_is_gaussian_moment(s):
     """E[P⁴] = P0⁴ (1 + 6 s² + 3 s⁴) for P ~ N(P0, (s P0)²)."""

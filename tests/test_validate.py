@@ -1,10 +1,11 @@
 """Input checks (randvib._validate): a NaN or infinite value anywhere, in any memory layout, is
-an error naming the parameter and the first bad position; huge finite values are finite."""
+an error naming the parameter and the first bad position; huge finite values are finite;
+complex values where real ones are wanted are refused; messages show plain numbers."""
 
 import numpy as np
 import pytest
 
-from randvib._validate import check_finite_array
+from randvib._validate import as_frequency_grid, check_finite_array, check_square_symmetric
 
 LARGE = (20_000, 7)          # the size of a time-domain load
 
@@ -43,3 +44,21 @@ def test_non_contiguous_arrays_are_checked_too(layout):
     view = {"transposed": arr.T, "strided": arr[::2]}[layout]
     with pytest.raises(ValueError, match="load: contains NaN or infinite values"):
         check_finite_array("load", view)
+
+
+@pytest.mark.parametrize("f, match", [
+    # (numpy dropped the imaginary parts with only a ComplexWarning)
+    (np.geomspace(0.1, 100.0, 10) + 0j, r"f: must be real, got complex values"),
+    # numbers in messages read as numbers, not numpy reprs ("np.float64(3.0)")
+    (np.array([1.0, 3.0, 3.0]), r"f: must be strictly increasing, but f\[1\]=3\.0 and "
+                                r"f\[2\]=3\.0$"),
+    (np.array([-1.0, 2.0]), r"f: frequencies must be >= 0, got min -1\.0$"),
+])
+def test_frequency_grid_errors_name_the_value(f, match):
+    with pytest.raises((TypeError, ValueError), match=match):
+        as_frequency_grid(f)
+
+
+def test_symmetry_error_reads_plain_numbers():
+    with pytest.raises(ValueError, match=r"K\[0,1\]=2\.0 != K\[1,0\]=0\.0$"):
+        check_square_symmetric("K", [[1.0, 2.0], [0.0, 1.0]])

@@ -195,6 +195,56 @@ def test_singular_assembly_is_reported():
         asm.build()
 
 
+def _quarter_car_with(**changes) -> VehicleModel:
+    car = rv.vehicles.quarter_car()
+    parts = dict(name="edited", dofs=car.dofs, M=car.M, C=car.C, K=car.K, Kf=car.Kf,
+                 Cf=car.Cf, wheels=car.wheels, outputs=car.outputs)
+    return VehicleModel(**{**parts, **changes})
+
+
+ROAD_BAND = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+
+
+@pytest.mark.parametrize("change, eigenvalue", [
+    # -C: the damped eigenvalues mirrored, +16.46 1/s the largest real part
+    (lambda car: {"C": -car.C}, r"16\.\d+[+-]"),
+    # K[0,0] < 0: a real pair +16.69 / -18.20 1/s (modes() reads it as a 2.77 Hz "mode")
+    (lambda car: {"K": car.K * np.where(np.eye(2, dtype=bool), [[-1.0, 1.0]], 1.0)},
+     r"16\.\d+ 1/s"),
+])
+def test_an_unstable_model_has_no_stationary_response(change, eigenvalue):
+    """Negative damping or an indefinite K: analyze and simulate refuse, naming the model
+    and the growing eigenvalue (they returned finite RMS values, e.g. 2.9456 m/s² for -C,
+    as the stable car's 2.9456)."""
+    car = rv.vehicles.quarter_car()
+    bad = _quarter_car_with(**change(car))
+    lam = np.linalg.eigvals(bad.state_matrix())
+    assert lam.real.max() > 10.0                        # (the premise: it is unstable)
+    message = rf"vehicle: model 'edited' is unstable: the eigenvalue {eigenvalue}"
+    with pytest.raises(ValueError, match=message):
+        rv.analyze(bad, ROAD_BAND, 20.0)
+    with pytest.raises(ValueError, match=message):
+        rv.timedomain.simulate(bad, ROAD_BAND, 20.0, duration=1.0, rng=1)
+
+
+def test_stable_library_models_pass(library_model):
+    library_model.check_stable()
+
+
+def test_marginal_modes_pass():
+    """An undamped model (real parts zero to round-off: its infinite variances are the
+    analysis's to report) and a rigid-body mode pass."""
+    car = rv.vehicles.quarter_car()
+    _quarter_car_with(C=np.zeros_like(car.C), Cf=np.zeros_like(car.Cf)).check_stable()
+    # a body held by a damper only: K singular, an eigenvalue 0 (to round-off)
+    free = VehicleModel.from_matrices(
+        np.diag([400.0, 40.0]), [[800.0, -800.0], [-800.0, 800.0]], np.diag([0.0, 1.6e5]),
+        [[0.0], [1.6e5]], [[0.0], [0.0]], dofs=["body", "wheel"],
+        wheels=[Wheel("W", 0.0, 0.0, 1.6e5, 0.0, "wheel", 440.0 * 9.80665)])
+    assert np.abs(np.linalg.eigvals(free.state_matrix())).min() < 1e-9
+    free.check_stable()
+
+
 def test_from_matrices_validates():
     w = [Wheel("W", 0.0, 0.0, 1e5, 0.0, "q", 1e3)]
     good = dict(M=[[1.0]], C=[[10.0]], K=[[1e5]], Kf=[[1e5]], Cf=[[0.0]], wheels=w)

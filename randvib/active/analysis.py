@@ -75,6 +75,7 @@ def analyze_closed_loop(loop, road: RoadPSD, speed: float = 20.0, f=None, *, coh
     if not isinstance(road, RoadPSD):
         raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
     v = check_speed(speed)
+    default = f is None
     if f is None:
         top = default_f_max(loop)
         if road.n_max is not None:
@@ -83,7 +84,7 @@ def analyze_closed_loop(loop, road: RoadPSD, speed: float = 20.0, f=None, *, coh
         f = default_frequency_grid(loop, f_min=bottom, f_max=top)
     else:
         f = as_frequency_grid(f)
-    check_input_coverage(road, f, v)
+    check_input_coverage(road, f, v, default_grid=default)
     coherence = FullyCorrelated() if coherence is None else coherence
     S_in = excitation(road, f, v, loop.wheel_positions, coherence=coherence)
     H = loop.frf(f, outputs)

@@ -21,11 +21,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import stats
 
+from .._validate import check_speed
 from ..analysis import analyze
 from ..road.coherence import Coherence
 from ..road.psd import RoadPSD
 from ..vehicle.model import VehicleModel
-from .simulate import Simulation, simulate
+from .simulate import Simulation, default_step, simulate
 
 __all__ = ["CrossCheck", "crosscheck"]
 
@@ -76,7 +77,7 @@ class CrossCheck:
     ...                               duration=300.0, rng=1,
     ...                               outputs=["body.accel", "tire.W.force"])
     >>> [round(r["rel_diff"], 3) for r in cc.table]       # RMS: time vs frequency domain
-    [-0.005, -0.003]
+    [0.009, 0.009]
     >>> cc.confidence, round(cc.meta["nu"], 2)
     (0.95, 35.91)
     """
@@ -115,7 +116,7 @@ class CrossCheck:
         ...                               outputs=["body.accel", "tire.W.force"])
         >>> r = cc.row("tire.W.force")                      # [N]
         >>> round(r["rms_frequency"]), round(r["rms_time"]), r["in_band"] > 0.9
-        (14097, 14052, True)
+        (14097, 14220, True)
         """
         for r in self.table:
             if r["output"] == name:
@@ -138,10 +139,10 @@ class CrossCheck:
         ...                               duration=300.0, rng=1,
         ...                               outputs=["body.accel", "tire.W.force"])
         >>> print(cc.summary())
-        time vs frequency domain: quarter car, 20.0 m/s, record 300.0 s, dt 0.003536 s
+        time vs frequency domain: quarter car, 20.0 m/s, record 300.0 s, dt 0.0008834 s
         output                      RMS freq    RMS time   diff % in 95% band
-        body.accel                    2.9456       2.932    -0.46       85.6%
-        tire.W.force                   14097       14052    -0.32       93.3%
+        body.accel                    2.9456      2.9714     0.88       92.5%
+        tire.W.force                   14097       14220     0.87       92.5%
         """
         lines = [f"time vs frequency domain: {self.meta.get('vehicle')}, "
                  f"{self.meta.get('speed')} m/s, record {self.meta.get('duration')} s, "
@@ -197,7 +198,11 @@ def crosscheck(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0,
     duration : float
         Simulated record [s] (after the warm-up of :func:`~randvib.timedomain.simulate`).
     dt : float, optional
-        Time step [s] (default as in :func:`~randvib.timedomain.simulate`).
+        Time step [s]. Default: :func:`~randvib.timedomain.simulate`'s (sized to the
+        modes), and at most ``1 / (20 n_max v)`` on a road with ``n_max``, so that the
+        Welch estimate is compared where the scheme is accurate up to the top of the
+        road's band (with the modes' step alone, 3.5 ms for the quarter car, 74 % of the
+        stroke's points lay in the 95 % band at 20 m/s, 93 % with this one).
     rng : numpy.random.Generator or int, optional
     coherence : Coherence, optional
         Coherence between tracks (default fully correlated).
@@ -231,6 +236,10 @@ def crosscheck(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0,
     True
     """
     outputs = _default_outputs(vehicle) if outputs is None else list(outputs)
+    if dt is None:
+        dt = default_step(vehicle)
+        if road.n_max is not None:
+            dt = min(dt, 1.0 / (20.0 * road.n_max * check_speed(speed)))
     sim = simulate(vehicle, road, speed, duration, dt, rng, coherence=coherence,
                    outputs=outputs)
     lo, hi = sim.n_band

@@ -589,6 +589,10 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     """
     Mm = check_square_symmetric("M", M)
     n = Mm.shape[0]
+    smallest = float(np.linalg.eigvalsh(Mm).min()) if n else 1.0
+    if not smallest > 0.0:
+        raise ValueError(f"M: must be positive definite (every coordinate needs inertia), "
+                         f"got a smallest eigenvalue {smallest:.4g}")
     Cm = check_square_symmetric("C", C)
     Km = check_square_symmetric("K", K)
     for name, mat in (("C", Cm), ("K", Km)):

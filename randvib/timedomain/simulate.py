@@ -446,6 +446,7 @@ def simulate(vehicle: VehicleModel, road: RoadPSD | None = None, speed: float = 
     if not isinstance(vehicle, VehicleModel):
         raise TypeError(f"vehicle: must be a VehicleModel, got {type(vehicle).__name__}")
     v = check_speed(speed)
+    vehicle.check_stable()     # (an unstable model's record grows without bound)
     duration = check_positive("duration", duration)
     dt = default_step(vehicle) if dt is None else check_positive("dt", dt)
     _check_step(vehicle, dt)

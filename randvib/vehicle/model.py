@@ -406,6 +406,56 @@ class VehicleModel:
 
         return self._cached(key, compute)
 
+    def check_stable(self, outputs: Sequence[str] | None = None) -> None:
+        """Raise unless the model is stable: a stationary response to a stationary road
+        exists only when no eigenvalue of :meth:`state_matrix` has a positive real part.
+
+        An undamped mode or a rigid-body mode (real part zero, to round-off: below ``1e-9``
+        of the largest eigenvalue's magnitude) passes; its infinite variances are reported
+        by the analysis. Uses the blocks ``det_k(s) = s² + c1 s + c0`` of the real modal
+        form of ``outputs`` (the same for any outputs; cached, so an analysis of those
+        outputs pays no eigen-decomposition of its own), else the eigenvalues.
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            The outputs whose real modal form to read the blocks from (default: all).
+
+        Raises
+        ------
+        ValueError
+            Naming the model and the eigenvalue with the largest real part [1/s] (negative
+            damping in ``C``, or ``K`` not positive semi-definite).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> k, m = 160e3, 400.0
+        >>> tire = Wheel("W", 0.0, 0.0, k, 0.0, "m", m * 9.80665)
+        >>> car = VehicleModel.from_matrices([[m]], [[-800.0]], [[k]], [[k]], [[0.0]],
+        ...                                  wheels=[tire], dofs=["z"])
+        >>> try:
+        ...     car.check_stable()
+        ... except ValueError as err:
+        ...     print(str(err)[:64])
+        vehicle: model 'custom' is unstable: the eigenvalue 1+19.97i 1/s
+        """
+        maps = self.real_modal_form(outputs)
+        if maps is not None:
+            c0, c1 = maps.c0[0], maps.c1[0]
+            root = np.sqrt((c1 * c1 - 4.0 * c0).astype(complex))
+            lam = np.concatenate([0.5 * (-c1 + root), 0.5 * (-c1 - root)])
+        else:
+            lam = np.linalg.eigvals(self.state_matrix())
+        worst = lam[np.argmax(lam.real)]
+        if worst.real > 1e-9 * float(np.abs(lam).max()):
+            value = f"{worst.real:.4g}{worst.imag:+.4g}i" if abs(worst.imag) > 0 else \
+                f"{worst.real:.4g}"
+            raise ValueError(f"vehicle: model {self.name!r} is unstable: the eigenvalue "
+                             f"{value} 1/s has a positive real part (negative damping in C, "
+                             "or K not positive semi-definite); no stationary response "
+                             "exists")
+
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every 2x2 block of the real modal form
         (``inf`` for overdamped blocks), unsorted; from :meth:`modes` when that form is
