@@ -16,7 +16,7 @@ import numpy as np
 from ._budget import check_memory
 from ._threads import limited
 from ._validate import as_frequency_grid, check_speed
-from .divergence import check_input_coverage, response_divergences
+from .divergence import check_input_coverage, check_modes_on_grid, response_divergences
 from .road.coherence import Coherence, FullyCorrelated
 from .road.excitation import excitation
 from .road.psd import RoadPSD
@@ -569,6 +569,8 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
     Y = modal_response_factor(vehicle, f, S_in.factor, outputs)
     if check_grid:  # (after the modal form is cached on the model: the check reuses it)
         check_grid_resolution(vehicle, f)
+        if not default and f.size > 1:     # (one frequency is no integration grid)
+            check_modes_on_grid(vehicle, road, f, v)
     idx = vehicle.outputs.index(outputs)
     labels = [vehicle.outputs.labels[i] for i in idx]
     H = None

@@ -34,9 +34,10 @@ import numpy as np
 from .road.excitation import excitation
 from .spectra import Divergence
 from .vehicle.frf import UNDAMPED
-from .warnings import VarianceTruncationWarning, warn
+from .warnings import GridResolutionWarning, VarianceTruncationWarning, warn
 
-__all__ = ["DEEP_DECADES", "EndBehaviour", "check_input_coverage", "divergent_outputs",
+__all__ = ["DEEP_DECADES", "EndBehaviour", "check_input_coverage", "check_modes_on_grid",
+           "divergent_outputs",
            "effective_order", "end_behaviour", "reads_deep_band",
            "response_divergences"]
 
@@ -520,8 +521,71 @@ def response_divergences(vehicle, road, coherence, speed: float,
     return out
 
 
+def check_modes_on_grid(vehicle, road, f: np.ndarray, speed: float) -> list[str]:
+    """Warn for every resonance of ``vehicle`` the road excites but the grid ``f`` leaves out.
+
+    A mode below ``f[0]`` or above ``f[-1]`` whose frequency lies inside the road's band at
+    ``speed`` (``[n_min v, n_max v]``, unbounded where the road is) puts variance outside
+    the grid that no extrapolation of the PSD's trend at the grid's ends can see (a quarter
+    car's 11.3 Hz wheel hop on a grid to 5 Hz: 16 % of the tire force's variance missed,
+    1 % estimated from the trend). Over-damped (real) modes have no resonance to miss.
+
+    Parameters
+    ----------
+    vehicle : VehicleModel
+        The linear model.
+    road : RoadPSD
+        The road (its band limits [cycles/m]).
+    f : numpy.ndarray
+        The frequency grid [Hz], increasing.
+    speed : float
+        Speed [m/s].
+
+    Returns
+    -------
+    list of str
+        One message per mode left out (also emitted as
+        :class:`~randvib.warnings.GridResolutionWarning`).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import numpy as np
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)      # 0.22–56.6 Hz at 20 m/s
+    >>> car = rv.vehicles.quarter_car()
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     left_out = check_modes_on_grid(car, road, np.geomspace(0.1, 5.0, 400), 20.0)
+    >>> print(left_out[0][:76])
+    f: the 11.31 Hz mode (wheel.W.z) lies above the grid 0.1–5 Hz, inside the ro
+    >>> check_modes_on_grid(car, road, np.geomspace(0.1, 30.0, 400), 20.0)
+    []
+    """
+    fn, zeta = vehicle.modal_parameters()
+    lo, hi = road.band_limits()
+    f_lo, f_hi = (lo * speed if lo else 0.0), (hi * speed if hi else np.inf)
+    out = (zeta < 1.0) & (fn >= f_lo) & (fn <= f_hi) & ((fn < f[0]) | (fn > f[-1]))
+    if not np.any(out):
+        return []
+    modes = vehicle.modes()
+    band = f"{f_lo:.3g}–{f_hi:.3g} Hz at {speed:.4g} m/s"
+    messages = []
+    for fk, zk, dom in zip(modes.frequency_hz, modes.damping_ratio, modes.dominant,
+                           strict=True):
+        if zk < 1.0 and f_lo <= fk <= f_hi and (fk < f[0] or fk > f[-1]):
+            side = "above" if fk > f[-1] else "below"
+            msg = (f"f: the {fk:.4g} Hz mode ({dom}) lies {side} the grid "
+                   f"{f[0]:.4g}–{f[-1]:.4g} Hz, inside the road's band {band}: the variances "
+                   "miss its resonance (no trend at the grid's end shows it); extend the grid "
+                   "past it (or leave f to the default)")
+            warn(msg, GridResolutionWarning)
+            messages.append(msg)
+    return messages
+
+
 def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int = 3,
-                         default_grid: bool = False) -> None:
+                         default_grid: bool = False, advice: str | None = None) -> None:
     """Raise if the grid has fewer than ``min_points`` frequencies inside a band-limited
     road's band; warn if it covers < 1 % of its input variance.
 
@@ -540,6 +604,8 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
         Fewest grid points required inside the road's band.
     default_grid : bool
         ``f`` is the default grid (the message then says so: the user gave none).
+    advice : str, optional
+        What the error advises instead of the API's (e.g. a spec's keys to change).
 
     Raises
     ------
@@ -567,11 +633,19 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
         apart = f[-1] < f_lo or f[0] > f_hi
         where = "lies outside" if apart else f"has {inside} point(s) inside"
         grid = "the default grid" if default_grid else "the grid"
-        advice = ("the default grid stops at 1 kHz: give a grid that covers the band, or "
-                  "check the speed" if default_grid else
-                  "give a grid with points across the band (or leave f to the default)")
+        if advice is not None:
+            pass
+        elif not default_grid:
+            advice = "give a grid with points across the band (or leave f to the default)"
+        elif f[0] > f_hi:
+            advice = ("the default grid starts at 0.05 Hz on a road without n_min: give a "
+                      "grid that reaches down into the band, or check the speed")
+        else:
+            advice = ("the default grid stops at 1 kHz: give a grid that covers the band, "
+                      "or check the speed")
         raise ValueError(f"f: {grid} {f[0]:.4g}–{f[-1]:.4g} Hz {where} the road's band "
-                         f"{band} (n = {lo}–{hi} cycles/m): the responses would be 0 or "
+                         f"{band} (n = {lo or 0}–{hi or 'inf'} cycles/m): the responses "
+                         "would be 0 or "
                          f"meaningless; {advice}")
     if lo is None or hi is None or f.size < 2:
         return

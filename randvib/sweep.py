@@ -338,7 +338,8 @@ def _warn_under_resolved(reports, n_designs: int) -> None:
         f"f: {total} of {n_designs} designs have a mode with fewer than {MIN_POINTS_PER_BAND} grid "
         f"points across its half-power band (worst: {worst['points']} points at "
         f"{worst['fn']:.4g} Hz, zeta={worst['zeta']:.3g}, for {design}); their indices depend "
-        "on the grid: pass a finer f (e.g. the default grid of the most lightly damped design)",
+        "on the grid: pass a finer f (e.g. the default grid of the most lightly damped "
+        "design; in a spec, more [analysis] n_frequencies)",
         GridResolutionWarning)
 
 
@@ -483,6 +484,11 @@ def _design_table(parameters, designs) -> tuple[list[str], np.ndarray, dict | No
         check_memory(next(iter(sizes.values())) * _design_bytes(len(names)), "designs",
                      f"a list of {next(iter(sizes.values()))} designs")
         return names, np.column_stack([cols[k] for k in names]), None
+    for k, vals in cols.items():        # (a grid axis listing a value twice repeats designs)
+        uniq, seen = np.unique(vals, return_counts=True)
+        if np.any(seen > 1):
+            raise ValueError(f"parameters: {k!r} lists {float(uniq[seen > 1][0])!r} "
+                             f"{int(seen.max())} times; give each value once")
     count = int(np.prod([cols[k].size for k in names], dtype=float))
     shape = " x ".join(str(cols[k].size) for k in names)
     check_memory(count * _design_bytes(len(names)), "parameters",

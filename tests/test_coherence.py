@@ -117,8 +117,10 @@ def test_power_law_coherence_closed_form(w, B):
         for method in ("auto", "numeric"):
             got = Isotropic(method=method)(below, B, PowerLaw(1e-4, w=w, n_min=0.011))
             assert got.tolist() == [1.0, 0.0, 0.0]
-        ends = Isotropic()(np.array([1e-300, 1e-12, 50.0, 1e5]), B, PowerLaw(1e-4, w=w))
-    np.testing.assert_allclose(ends, [1.0, 1.0, 0.0, 0.0], rtol=0, atol=1e-9)
+        # (scipy's kve is NaN above x ~ 1e9: that gave gamma = 1 at n = 1e9)
+        ends = Isotropic()(np.array([1e-300, 1e-12, 50.0, 1e5, 1e9, 1e12]), B,
+                           PowerLaw(1e-4, w=w))
+    np.testing.assert_allclose(ends, [1.0, 1.0, 0.0, 0.0, 0.0, 0.0], rtol=0, atol=1e-9)
 
 
 @pytest.mark.parametrize("road", [ISO8608("C", n_min=0.011), PowerLaw(1e-4, w=3.0),

@@ -2,6 +2,7 @@
 grids that miss the road are errors, never silent zeros."""
 
 import itertools
+import warnings
 
 import numpy as np
 import pytest
@@ -181,13 +182,22 @@ def test_moments_and_rates_of_a_divergent_signal_are_their_limits():
     ([5.0], 20.0, "1 frequency cannot integrate"),            # reproduction: rms was 0.0
     (np.linspace(100.0, 200.0, 50), 20.0, "lies outside the road's band"),
     (np.geomspace(0.05, 80.0, 500), 1e-9, "lies outside the road's band"),
-    (None, 1e12, "the default grid .* lies outside the road's band .* check the speed"),
+    (None, 1e12, "the default grid .* lies outside the road's band .* stops at 1 kHz"),
     # a grid that spans the band without a point in it does not lie outside it
     ([0.0, 100.0], 20.0, r"the grid 0–100 Hz has 0 point\(s\) inside the road's band"),
 ])
 def test_reproduction_grids_that_miss_the_road_are_errors(f, speed, match):
     with pytest.raises(ValueError, match=match):
         rv.analyze(rv.vehicles.quarter_car(), BANDED, speed, f).rms("body.accel")
+
+
+def test_a_default_grid_above_the_band_says_where_it_starts():
+    """A road with n_max only, at 1 mm/s: its band 0–0.00283 Hz lies below the default
+    grid, which does not stop at 1 kHz here (the message said so)."""
+    with pytest.raises(ValueError, match=r"the default grid 0\.05–80 Hz lies outside the "
+                                         r"road's band 0–0\.00283 Hz .* \(n = 0–2\.83 "
+                                         r"cycles/m\).* starts at 0\.05 Hz"):
+        rv.analyze(rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_max=2.83), 1e-3)
 
 
 def test_default_grid_reaches_the_road_band_at_low_speed():
@@ -448,3 +458,37 @@ def test_the_deep_band_is_read_only_where_the_road_factor_is_exact(coherence, de
     dv.end_behaviour(car.real_modal_form(["body.accel"]), rv.road.ISO8608("C"), coherence,
                      20.0, car.wheel_positions)
     assert [g.size for g in grids] == [30 if deep else 20]
+
+
+def test_a_resonance_beyond_the_grid_is_reported():
+    """The quarter car's 11.3 Hz wheel hop above a grid to 5 Hz: the trend at the grid's top
+    put 1 % of the tire force's variance outside, the truth (a grid to 2 kHz) is 16 %;
+    analyze now says which mode is missed. A grid starting above the 1.9 Hz body mode
+    misses that one; the default grid and a grid across both modes warn of nothing."""
+    car = rv.vehicles.quarter_car()
+    road = rv.road.ISO8608("B", n_min=0.011, n_max=2.83)
+    with pytest.warns(rv.warnings.GridResolutionWarning,
+                      match=r"the 11\.31 Hz mode \(wheel\.W\.z\) lies above the grid 0\.05–5 Hz"):
+        res = rv.analyze(car, road, 30.0, np.geomspace(0.05, 5.0, 500))
+    exact = rv.analyze(car, road, 30.0, np.geomspace(0.01, 2000.0, 200_000))
+    missed = 1 - res.spectrum.variances(["tire.W.force"], warn=False)["tire.W.force"] \
+        / exact.spectrum.variances(["tire.W.force"], warn=False)["tire.W.force"]
+    assert 0.14 < missed < 0.17
+    with pytest.warns(rv.warnings.GridResolutionWarning,
+                      match=r"the 1\.894 Hz mode \(body\.z\) lies below the grid 3–100 Hz"):
+        rv.analyze(car, road, 30.0, np.geomspace(3.0, 100.0, 2000))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rv.analyze(car, road, 30.0)
+        rv.analyze(car, road, 30.0, np.geomspace(0.3, 100.0, 2000))
+        # over-damped modes have no resonance to miss (modes() puts this one's at
+        # 0.198 and 108 Hz, zeta 2 and 5: outside the grid, inside the band)
+        heavy = rv.vehicle.VehicleModel(name="heavy", dofs=car.dofs, M=car.M, C=200 * car.C,
+                                        K=car.K, Kf=car.Kf, Cf=200 * car.Cf,
+                                        wheels=car.wheels, outputs=car.outputs)
+        fn = heavy.modes().frequency_hz
+        assert fn[0] < 0.3 < 100.0 < fn[-1] and np.all(heavy.modes().damping_ratio > 1)
+        rv.analyze(heavy, road, 30.0, np.geomspace(0.3, 100.0, 2000))
+        # a mode outside the road's band is not the grid's to cover
+        rv.analyze(car, rv.road.ISO8608("B", n_min=0.011, n_max=0.1), 30.0,
+                   np.geomspace(0.3, 3.5, 2000))

@@ -174,3 +174,10 @@ def test_same_track_tolerance_groups_wheels(same_track, tracks):
            WheelPosition("RL", -1.8, 0.755), WheelPosition("RR", -1.8, -0.755)]
     model = rv.road.Uncorrelated(same_track=same_track)
     assert len(track_layout(pos, model.same_track).track_y) == tracks
+
+
+@pytest.mark.parametrize("wheel", [("A", 0.0), ("A", 0.0, 0.5, 1.0), "A", ("A", "front", 0.5)])
+def test_a_malformed_wheel_is_named(wheel):
+    """(A 2-tuple raised 'WheelPosition.__init__() missing 1 required positional argument'.)"""
+    with pytest.raises(TypeError, match=r"wheels: each wheel is \(name, x \[m\], y \[m\]\), got"):
+        excitation(ISO8608("C"), np.geomspace(1.0, 10.0, 5), 20.0, [wheel])

@@ -68,7 +68,7 @@ def test_moving_response_superposes_coherent_and_independent_wheels():
 def test_moving_response_from_a_vehicle_analysis():
     car = rv.vehicles.full_car()
     road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
-    res = rv.analyze(car, road, 20.0, np.geomspace(0.5, 20.0, 300),
+    res = rv.analyze(car, road, 20.0, np.geomspace(0.5, 30.0, 300),  # (past the wheel hops)
                      coherence=rv.road.Isotropic())
     pav = presets.three_layer_asphalt()
     x = np.array([-1.5, 0.5, 2.5])

@@ -364,3 +364,17 @@ def test_iso2631_numbers_of_the_report_from_their_definitions(default_report):
         assert c.evdv == pytest.approx(1.4 * c.indices.weighted_accel_rms * 7200.0 ** 0.25,
                                        rel=1e-12)
         assert c.comfort in c.comfort_bands
+
+
+def test_speeds_read_as_given():
+    """108 km/h is 108 in the results (3.6 * 30 was 108.00000000000001 in the CSV), and
+    0.1 km/h is not rounded to 0 in a case's name."""
+    from randvib.specs import parse_spec
+
+    spec = parse_spec({"vehicle": {"model": "quarter_car"},
+                       "road": {"model": "ISO8608", "classes": ["C"], "n_min": 0.011,
+                                "n_max": 2.83},
+                       "analysis": {"speed_kmh": [0.1, 108.0]}})
+    report = build_report(spec, figures=False)
+    assert [c.speed_kmh for c in report.cases] == [0.1, 108.0]
+    assert [c.name for c in report.cases] == ["class C, 0.1 km/h", "class C, 108 km/h"]

@@ -87,8 +87,9 @@ def test_welch_of_simulation_uses_randvib_cross_spectrum_convention():
     spec = sim.welch(nperseg=4096)
     f = spec.f
     v = 20.0
-    res = rv.analyze(car, ROAD, v, f[(f > 0.5) & (f < 5)],
-                     outputs=["tire.F.deflection", "tire.R.deflection"])
+    res = rv.analyze(car, ROAD, v, f[(f > 0.5) & (f < 5)],    # (a band, not a variance:
+                     outputs=["tire.F.deflection", "tire.R.deflection"],   # no grid check)
+                     check_grid=False)
     sel = (f > 0.5) & (f < 5)
     got = spec.csd("tire.F.deflection", "tire.R.deflection")[sel]
     want = res.spectrum.csd("tire.F.deflection", "tire.R.deflection")

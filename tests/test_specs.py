@@ -60,6 +60,11 @@ def test_parameter_overrides_reach_the_model():
     (MINIMAL + "\n[analysis]\noutputs = ['body.jerk']\n", r"unknown output 'body.jerk'"),
     (MINIMAL + "\n[sweep]\n[sweep.parameters]\nwings = [1, 2]\n",
      r"sweep.parameters.wings: unknown parameter"),
+    # a grid missing a road's band names the keys, not "f:" (the API's parameter)
+    (MINIMAL + "n_min = 0.011\nn_max = 2.83\n"
+     "[analysis]\nspeed_kmh = [36]\nf_min = 100.0\nf_max = 1000.0\n",
+     r"^spec.toml: analysis.f_min/f_max: road 'class C': the grid 100–1000 Hz lies outside "
+     r"the road's band 0.11–28.3 Hz at 10 m/s"),
 ])
 def test_bad_specs_name_the_problem(text, match):
     with pytest.raises(SpecError, match=match):

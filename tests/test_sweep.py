@@ -345,6 +345,8 @@ def test_design_list_over_speeds():
     (dict(designs={"cs": [1e4, 2e4], "ks": [1e6]}), "designs: every parameter needs one"),
     (dict(designs={"cs": []}), "designs: 'cs' has no values"),
     (dict(), "parameters: give at least one parameter"),
+    # a grid axis listing a value twice ran the same designs twice (speeds were refused)
+    (dict(parameters={"cs": [1e3, 5e3, 1e3]}), r"parameters: 'cs' lists 1000\.0 2 times"),
 ])
 def test_bad_design_lists(kwargs, match):
     with pytest.raises(ValueError, match=match):

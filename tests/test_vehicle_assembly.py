@@ -227,6 +227,31 @@ def test_an_unstable_model_has_no_stationary_response(change, eigenvalue):
         rv.timedomain.simulate(bad, ROAD_BAND, 20.0, duration=1.0, rng=1)
 
 
+def test_a_slowly_growing_mode_is_unstable_too():
+    """A -1 N s/m suspension damper and no tire damping: Re(lambda) = +0.000978 1/s,
+    1.4e-5 of the largest |lambda|, far above the round-off of an undamped mode (1e-9 of
+    it)."""
+    car = rv.vehicles.quarter_car()
+    C = np.array([[-1.0, 1.0], [1.0, -1.0]])
+    slow = _quarter_car_with(C=C, Cf=np.zeros_like(car.Cf))
+    lam = np.linalg.eigvals(slow.state_matrix())
+    assert 1e-5 < lam.real.max() / np.abs(lam).max() < 1e-4
+    with pytest.raises(ValueError, match=r"is unstable: the eigenvalue 0\.000978"):
+        slow.check_stable()
+
+
+def test_an_unstable_model_without_a_real_modal_form_is_refused():
+    """Negative critical damping: a defective double eigenvalue +20 1/s, no real modal
+    form (its eigenvectors are parallel), so the eigenvalues are read directly."""
+    m, k = 400.0, 160e3
+    c = -2.0 * np.sqrt(k * m)
+    car = VehicleModel.from_matrices([[m]], [[c]], [[k]], [[k]], [[0.0]], dofs=["z"],
+                                     wheels=[Wheel("W", 0.0, 0.0, k, 0.0, "z", m * G_ACCEL)])
+    assert car.real_modal_form() is None
+    with pytest.raises(ValueError, match=r"is unstable: the eigenvalue 20 1/s"):
+        car.check_stable()
+
+
 def test_stable_library_models_pass(library_model):
     library_model.check_stable()
 
@@ -243,6 +268,19 @@ def test_marginal_modes_pass():
         wheels=[Wheel("W", 0.0, 0.0, 1.6e5, 0.0, "wheel", 440.0 * 9.80665)])
     assert np.abs(np.linalg.eigvals(free.state_matrix())).min() < 1e-9
     free.check_stable()
+
+
+@pytest.mark.parametrize("name, kwargs, match", [
+    # (it said "Assembly: tire R carries no static load (-4.64e+04 N)")
+    ("half_car", {"a": -1.2}, r"^a: must be > 0, got -1\.2$"),
+    ("full_car", {"track_f": -1.8}, r"^track_f: must be > 0, got -1\.8$"),   # (accepted)
+    ("passenger_car", {"b": 0.0}, r"^b: must be > 0, got 0\.0$"),
+    ("tandem_truck", {"wheelbase": 0.0}, r"^wheelbase: must be > 0"),
+    ("walking_beam", {"s": -1.3}, r"^s: must be > 0"),
+])
+def test_library_geometry_must_be_positive(name, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        getattr(rv.vehicles, name)(**kwargs)
 
 
 def test_from_matrices_validates():

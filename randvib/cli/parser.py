@@ -36,7 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Evaluate the [sweep] grid of a spec; writes sweep.csv, "
                                     "sweep.json and plots.")
     sw.add_argument("spec", help="TOML spec with a [sweep] table")
-    sw.add_argument("-o", "--output", default="randvib-sweep", help="output folder")
+    sw.add_argument("-o", "--output", default="randvib-sweep",
+                    help="output folder (default: randvib-sweep)")
     sw.add_argument("-j", "--workers", type=int, default=1,
                     help="worker processes (default 1: serial)")
     sw.set_defaults(func=cmd_sweep)

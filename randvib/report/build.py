@@ -100,13 +100,13 @@ class Case:
 
     @property
     def speed_kmh(self) -> float:
-        """Speed [km/h]."""
-        return 3.6 * self.speed
+        """Speed [km/h] (to 12 digits: 108, not the 108.00000000000001 of 3.6 * 30)."""
+        return float(f"{3.6 * self.speed:.12g}")
 
     @property
     def name(self) -> str:
-        """``"class B, 80 km/h"``."""
-        return f"{self.road}, {self.speed_kmh:.0f} km/h"
+        """``"class B, 80 km/h"`` (``"class B, 0.1 km/h"``: not rounded to 0)."""
+        return f"{self.road}, {self.speed_kmh:.4g} km/h"
 
     def to_dict(self) -> dict:
         """The case in ``results.json``.

@@ -41,7 +41,7 @@ def _summary(report) -> dict:
         if v.warnings:
             status += f" (numerical warning{'s' if len(v.warnings) > 1 else ''}: see Validity)"
         zone = c.health.rms.zone if c.health is not None else "–"
-        t.add([c.road, f"{c.speed_kmh:.0f}", fmt(c.indices.weighted_accel_rms),
+        t.add([c.road, f"{c.speed_kmh:.4g}", fmt(c.indices.weighted_accel_rms),
                fmt(c.comfort_value), c.comfort, fmt(c.evdv), zone, fmt(v.dlc),
                fmt_probability(v.liftoff), status], flagged=not v.valid, note="; ".join(v.flags))
     groups = []
@@ -132,7 +132,7 @@ def _comfort(report) -> dict:
         h = c.health
         zones = [fmt_hours(z) for z in (h.rms.enter_s, h.rms.leave_s, h.vdv.enter_s,
                                         h.vdv.leave_s)] if h else ["–"] * 4
-        t.add([c.road, f"{c.speed_kmh:.0f}", fmt(c.indices.weighted_accel_rms),
+        t.add([c.road, f"{c.speed_kmh:.4g}", fmt(c.indices.weighted_accel_rms),
                fmt(a.get("rx")), fmt(a.get("ry")), fmt(c.comfort_value),
                " / ".join(c.comfort_bands) or "–", fmt(c.evdv), *zones,
                f"{h.rms.zone} / {h.vdv.zone}" if h else "–"])
@@ -155,7 +155,7 @@ def _validity(report) -> dict:
     for c in report.cases:
         v = c.validity
         stroke = None if v.stroke_rms is None else 1e3 * v.stroke_rms
-        row = [c.road, f"{c.speed_kmh:.0f}", fmt(v.dlc), v.dlc_wheel or "–",
+        row = [c.road, f"{c.speed_kmh:.4g}", fmt(v.dlc), v.dlc_wheel or "–",
                fmt_probability(v.liftoff), fmt(stroke)]
         if limit:
             row.append(fmt_probability(v.stroke_exceedance))
@@ -177,7 +177,7 @@ def _indices(report) -> Table:
     t = Table(cols, name="indices")
     for c in report.cases:
         d = c.indices.to_dict()
-        cells = [c.road, f"{c.speed_kmh:.0f}"]
+        cells = [c.road, f"{c.speed_kmh:.4g}"]
         for name in fields:
             value = d[name]
             cells.append(fmt(max(value.values()) if isinstance(value, dict) else value, 4))
@@ -198,7 +198,7 @@ def _crosscheck(report) -> Table | None:
                fmt(r["rms_time"], 4), f"{100 * r['rel_diff']:.2f}",
                f"{100 * r['in_band']:.0f}"])
     first = report.crosscheck[0]
-    t.caption = (f"{first['road']} at {3.6 * first['speed']:.0f} km/h: Newmark-β simulation "
+    t.caption = (f"{first['road']} at {3.6 * first['speed']:.4g} km/h: Newmark-β simulation "
                  "over a synthesized profile against the frequency-domain result.")
     return t
 

@@ -116,7 +116,7 @@ def _spectra_figures(report) -> list[ReportFigure]:
     for ax, members in zip(axes, groups.values(), strict=True):
         rp.response_psd_plot(res, members, ax=ax)
     psd = ReportFigure("response_psd", "Response spectra",
-                       f"One-sided response PSDs on {ref.road} at {ref.speed_kmh:.0f} km/h "
+                       f"One-sided response PSDs on {ref.road} at {ref.speed_kmh:.4g} km/h "
                        "(all wheels driven, with the road's track coherence and wheelbase "
                        "delays), one panel per unit.", fig)
     return [frf, psd]
@@ -192,7 +192,7 @@ def _validity_figures(report) -> list[ReportFigure]:
     rp.wheel_bars_plot(values, ax=ax, ylabel="DLC σ_P/P0 [–]", threshold=th["max_dlc"],
                        threshold_label=f"max_dlc {th['max_dlc']:.3g}")
     bars = ReportFigure("wheel_loads", "Dynamic wheel loads",
-                        f"DLC of every wheel at the highest speed, {3.6 * top:.0f} km/h.", fig)
+                        f"DLC of every wheel at the highest speed, {3.6 * top:.4g} km/h.", fig)
     return [limits, bars]
 
 
@@ -213,7 +213,7 @@ def _layered_figure(report) -> ReportFigure:
                         f"Surface deflection, horizontal strain at the bottom of "
                         f"{p['asphalt_layer']} and vertical strain on top of "
                         f"{p['subgrade_layer']} along the wheel path y = {p['track_y']:g} m "
-                        f"under the vehicle on {p['road']} at {3.6 * p['speed']:.0f} km/h: "
+                        f"under the vehicle on {p['road']} at {3.6 * p['speed']:.4g} km/h: "
                         "mean (static loads) and mean ± 2σ.", fig)
 
 
@@ -225,7 +225,7 @@ def _pavement_figure(report) -> ReportFigure:
     rp.pavement_plot(p["x"], p["mean"], p["std"], ax=ax)
     return ReportFigure("pavement", "Pavement response in the moving frame",
                         f"Beam deflection under the vehicle on {p['road']} at "
-                        f"{3.6 * p['speed']:.0f} km/h: mean (static loads) and mean ± 2σ.",
+                        f"{3.6 * p['speed']:.4g} km/h: mean (static loads) and mean ± 2σ.",
                         fig)
 
 

@@ -362,8 +362,11 @@ def _power_law_coherence(n: np.ndarray, B: float, model: PowerLaw) -> np.ndarray
         with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
             log_g = ((1.0 - nu) * np.log(2.0) - special.gammaln(nu) + nu * np.log(xp)
                      + np.log(special.kve(nu, xp)) - xp)
-        # (kve overflows only where x is so small that gamma is 1 to far below round-off)
-        g = np.where(np.isfinite(log_g), np.exp(np.minimum(log_g, 0.0)), 1.0)
+        # kve overflows where x is so small that gamma is 1 to far below round-off, and
+        # gives NaN above x ~ 1e9, where gamma ~ x^(nu - 1/2) e^-x underflowed long before
+        g = np.where(np.isfinite(log_g), np.exp(np.minimum(log_g, 0.0)),
+                     np.where(xp < 1.0, 1.0, 0.0))
+        g[xp > 800.0] = 0.0
     out[pos] = g
     if model.n_min is not None:
         out[(n > 0) & (np.asarray(model(n), dtype=float) <= 0)] = 0.0

@@ -183,6 +183,17 @@ def track_coherence_matrix(n, track_y, coherence: Coherence, road: RoadPSD) -> n
     return gam
 
 
+def _wheel_position(wheel) -> WheelPosition:
+    """A wheel given as a :class:`WheelPosition` or a ``(name, x, y)`` sequence."""
+    if isinstance(wheel, WheelPosition):
+        return wheel
+    try:
+        name, x, y = wheel
+        return WheelPosition(name, float(x), float(y))
+    except (TypeError, ValueError):
+        raise TypeError(f"wheels: each wheel is (name, x [m], y [m]), got {wheel!r}") from None
+
+
 def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
                coherence: Coherence | None = None, track_tol: float | None = None,
                check_psd: bool = True, cache: bool = True) -> Spectrum:
@@ -229,7 +240,7 @@ def excitation(road: RoadPSD, f, speed: float, wheels: Sequence, *,
         coherence = FullyCorrelated()
     if not isinstance(coherence, Coherence):
         raise TypeError(f"coherence: must be a randvib Coherence model, got {coherence!r}")
-    pos = [w if isinstance(w, WheelPosition) else WheelPosition(*w) for w in wheels]
+    pos = [_wheel_position(w) for w in wheels]
     if not pos:
         raise ValueError("wheels: need at least one wheel")
     tol = coherence.same_track if track_tol is None else check_nonnegative("track_tol",

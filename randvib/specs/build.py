@@ -10,6 +10,7 @@ import numpy as np
 
 from .._budget import check_memory
 from ..analysis import analysis_bytes, default_frequency_grid
+from ..divergence import check_input_coverage
 from ..fatigue.index import DamageSettings
 from ..indices import needed_outputs, parse_index_name
 from ..road import coherence as coh
@@ -179,6 +180,16 @@ def build_spec(data: SpecData) -> Spec:
         f = _build_grid(data.analysis, vehicle)
     except MemoryError as exc:
         err("analysis.n_frequencies", str(exc).removeprefix("analysis.n_frequencies: "))
+    if f is not None:              # (a grid that misses a road's band, named by its keys)
+        for label, road in roads:
+            for v in data.analysis["speeds"]:
+                try:
+                    check_input_coverage(road, f, float(v), advice=(
+                        "widen f_min/f_max across the band, or drop them for the default "
+                        "grid"))
+                except ValueError as exc:
+                    err("analysis.f_min/f_max", f"road {label!r}: "
+                        + str(exc).removeprefix("f: "))
     outputs = data.analysis.get("outputs")
     for o in outputs or []:
         if o not in vehicle.outputs:

@@ -201,7 +201,7 @@ def crosscheck(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0,
         Time step [s]. Default: :func:`~randvib.timedomain.simulate`'s (sized to the
         modes), and at most ``1 / (20 n_max v)`` on a road with ``n_max``, so that the
         Welch estimate is compared where the scheme is accurate up to the top of the
-        road's band (with the modes' step alone, 3.5 ms for the quarter car, 74 % of the
+        road's band (with the modes' step alone, 3.5 ms for the quarter car, 73 % of the
         stroke's points lay in the 95 % band at 20 m/s, 93 % with this one).
     rng : numpy.random.Generator or int, optional
     coherence : Coherence, optional

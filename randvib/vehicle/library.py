@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import inspect
 
+from .._validate import check_positive
 from .assembly import G_ACCEL, Assembly
 from .model import VehicleModel
 from .seat import add_seat
@@ -40,6 +41,12 @@ __all__ = [
 TONNE_FORCE_PER_M = 1000.0 * G_ACCEL  # 1 t/m = 9806.65 N/m (the units of Kim et al. 1997)
 
 
+#: Lengths of the library models' geometry [m]: each must be > 0 (a negative ``a`` put the
+#: body behind its rear axle, a negative track mirrored the wheels).
+_LENGTHS = frozenset({"a", "b", "track_f", "track_r", "damper_track_f", "damper_track_r",
+                      "s", "wheelbase", "tandem_spread", "spring_track"})
+
+
 def library_model(assemble):
     """Turn ``assemble(**params) -> Assembly`` into a library function.
 
@@ -52,6 +59,10 @@ def library_model(assemble):
     def build(*args, **kwargs) -> VehicleModel:
         bound = signature.bind(*args, **kwargs)
         bound.apply_defaults()
+        for name in _LENGTHS & set(bound.arguments):   # (before the assembly's own checks,
+            value = bound.arguments[name]              # which would blame a tire's load)
+            if value is not None:
+                check_positive(name, value)
         asm = assemble(*bound.args, **bound.kwargs)
         return asm.build(parameters=dict(bound.arguments), factory=build)
 
