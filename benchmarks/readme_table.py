@@ -112,21 +112,21 @@ HOW = [
     "call, or not), which had moved this ratio between 0.8 and 1.5.",
     "",
     "Why the missed targets are missed, and how close the others are (measured on this "
-    "project's 2-core machine kind, GEMM rate 51–71 GFLOP/s between runs):",
+    "project's 2-core machine kind, GEMM rate 47–71 GFLOP/s between runs):",
     "",
     "* **FRF vs the numpy script, and the floor** (both missed). The stages, timed in one "
     "round with the script (7-DOF car, 4096 f, one BLAS thread): randvib's core, the "
-    "script's job done with randvib's algebra, takes 1.9–2.0 ms, 1.64–1.70x the script. It "
+    "script's job done with randvib's algebra, takes 2.0–2.2 ms, 1.70–1.79x the script. It "
     "is the cached road factor (0.08 ms: the cache key hashes the grid), the real modal "
     "form (0.19 ms, of which the 14x14 eigen-decomposition 0.04), the stack "
     "`[L; sL; s²L]` (0.11), the evaluator (0.80: its two products 0.22 and 0.30 ms, the "
     "complex reciprocals 0.09, the scaling of the numerators 0.10, the rest Python) and "
-    "the PSDs (0.17). `rv.analyze` adds 0.3 ms to that without computing the PSDs (the "
+    "the PSDs (0.17). `rv.analyze` adds 0.3–0.4 ms to that without computing the PSDs (the "
     "`Spectrum` computes them when asked): the validation, the divergence check (0.29 ms: "
     "which variances are infinite in theory, read off the FRF on 20–30 far frequencies, "
-    "which the script does not know) and the `Spectrum`. The ride indices add 0.6 ms: the "
+    "which the script does not know) and the `Spectrum`. The ride indices add 0.6–0.8 ms: the "
     "PSDs, statics, body modes (0.07) and the indices' formulas. 2x the script would be "
-    "1.5 ms for all of it, less than the core alone takes. The floor counts the two "
+    "1.6–1.8 ms for all of it, less than the core alone takes. The floor counts the two "
     "products at the GEMM rate of a 768³ product (68–71 GFLOP/s); with inner dimensions "
     "12 and 22 they run at 25–30 GFLOP/s in OpenBLAS, so within 2x of the floor "
     "(0.75 ms) is less than the evaluator alone. Measured and rejected: chunks of "
@@ -134,9 +134,10 @@ HOW = [
     "gain), faster sums for the PSDs (the squares of a 1.5 MB factor take 0.14–0.22 ms "
     "in every numpy form tried). Meeting either target needs one compiled kernel for the "
     "whole pipeline, not faster numpy calls.",
-    "* **Newmark vs Numba** (met: quick runs 1.62–1.66x idle and 1.59–1.63x loaded on the "
-    "host of the table, 1.54–1.61x and 1.42–1.60x on a busier one; 1.40x for the code "
-    "before the outputs were split, back to back on one host): the textbook loop does "
+    "* **Newmark vs Numba** (met by the medians, at the edge under load: quick runs "
+    "1.53–1.59x idle and 1.45–1.62x loaded for the table, 1.62–1.66x and 1.59–1.63x on a "
+    "quieter host the same day; 1.40x for the code before the outputs were split, back to "
+    "back on one host): the textbook loop does "
     "~200 multiply-adds per step in compiled scalar code "
     "(~107 ns per step at 2e5 steps). randvib's compiled path takes 66–78 ns per step: "
     "the loads in as one product per chunk, the compiled recursion (which also adds the "
@@ -149,7 +150,7 @@ HOW = [
     "17.5–18.2 ms at 199,000 steps, 22.3–23.5 ms at 200,000); three arrays of 11 MB are "
     "reused from the heap. Numpy only, the blocked scan's scalings and cumulative sums "
     "take the recursion's place (0.95–1.05x).",
-    "* **Sweep vs batched numpy** (met: quick runs 3.42–3.75x idle and 3.47–3.81x loaded; "
+    "* **Sweep vs batched numpy** (met: quick runs 3.40–3.56x idle and 3.40–3.66x loaded; "
     "3.13x for the code before the outputs infinite for every design were left out, back "
     "to back on one host): with the allocator pinned the baseline no longer "
     "page-faults on its temporaries. randvib's 0.27–0.33 ms per design are mostly the "
