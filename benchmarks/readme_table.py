@@ -127,7 +127,7 @@ HOW = [
     "which the script does not know) and the `Spectrum`. The ride indices add 0.6–0.8 ms: the "
     "PSDs, statics, body modes (0.07) and the indices' formulas. 2x the script would be "
     "1.6–1.8 ms for all of it, less than the core alone takes. The floor counts the two "
-    "products at the GEMM rate of a 768³ product (68–71 GFLOP/s); with inner dimensions "
+    "products at the GEMM rate of a 768³ product (47–71 GFLOP/s); with inner dimensions "
     "12 and 22 they run at 25–30 GFLOP/s in OpenBLAS, so within 2x of the floor "
     "(0.75 ms) is less than the evaluator alone. Measured and rejected: chunks of "
     "256–4096 frequencies to keep the evaluator's work array in L2 (0.72–0.80 ms, no "
