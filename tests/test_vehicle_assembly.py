@@ -252,6 +252,23 @@ def test_an_unstable_model_without_a_real_modal_form_is_refused():
         car.check_stable()
 
 
+def test_a_free_undamped_coordinate_analyses_without_numerical_warnings():
+    """A body on nothing (no spring, no damper) beside a wheel on its tire: the
+    eigenvectors' condition number overflowed (RuntimeWarning in the real modal form) and
+    the free pair's damping ratio was 0/0; the body's displacement, which no road force
+    reaches, has variance 0."""
+    free = VehicleModel.from_matrices(
+        np.diag([400.0, 40.0]), np.zeros((2, 2)), np.diag([0.0, 1.6e5]), [[0.0], [1.6e5]],
+        [[0.0], [0.0]], dofs=["body", "wheel"],
+        wheels=[Wheel("W", 0.0, 0.0, 1.6e5, 0.0, "wheel", 440.0 * 9.80665)])
+    assert free.real_modal_form(coordinates=True) is None
+    free.check_stable()
+    assert np.isinf(free.modes().damping_ratio[0]) and free.modes().frequency_hz[0] == 0.0
+    with pytest.warns(rv.warnings.GridResolutionWarning, match="10.07 Hz mode .* undamped"):
+        res = rv.analyze(free, ROAD_BAND, 20.0)
+    assert res.spectrum.variances(["body.disp"], warn=False)["body.disp"] == 0.0
+
+
 def test_stable_library_models_pass(library_model):
     library_model.check_stable()
 

@@ -306,7 +306,8 @@ def half_power_points(fn, zeta, f) -> np.ndarray:
     """
     fn, zeta = np.asarray(fn, dtype=float), np.asarray(zeta, dtype=float)
     f = np.asarray(f, dtype=float)
-    lo, hi = fn * (1.0 - zeta), fn * (1.0 + zeta)
+    with np.errstate(invalid="ignore"):   # (0 Hz x inf: a free pair, not counted below)
+        lo, hi = fn * (1.0 - zeta), fn * (1.0 + zeta)
     count = np.searchsorted(f, hi, side="right") - np.searchsorted(f, lo, side="left")
     # (an undamped mode has no band to resolve: its variances are infinite, which
     # randvib.divergence reports)

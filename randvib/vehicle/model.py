@@ -532,7 +532,8 @@ class VehicleModel:
         for a, b in zip(real[0::2], real[1::2], strict=False):
             wn = np.sqrt(abs(lam[a].real * lam[b].real))
             freqs.append(wn / (2 * np.pi))
-            zetas.append(-(lam[a].real + lam[b].real) / (2 * wn))
+            # (a free coordinate's pair at 0: no oscillation, as for over-damped blocks)
+            zetas.append(-(lam[a].real + lam[b].real) / (2 * wn) if wn > 0 else np.inf)
             shapes.append(vec[:n, a])
         shapes = [v / v[np.argmax(np.abs(v))] for v in shapes]
         order = np.argsort(freqs)

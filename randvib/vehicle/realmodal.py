@@ -162,8 +162,10 @@ def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None
         VRinv = np.linalg.inv(VR)
     except np.linalg.LinAlgError:
         return None
-    # condition number from Frobenius norms: >= the 2-norm one, <= 2n times it
-    cond = np.linalg.norm(VR, axis=(1, 2)) * np.linalg.norm(VRinv, axis=(1, 2))
+    # condition number from Frobenius norms: >= the 2-norm one, <= 2n times it (inf for
+    # the parallel eigenvectors of a free undamped coordinate: then no modal form)
+    with np.errstate(over="ignore"):
+        cond = np.linalg.norm(VR, axis=(1, 2)) * np.linalg.norm(VRinv, axis=(1, 2))
     if not np.all(cond < _COND_MAX):
         return None
     W = VRinv[:, :, n:] @ Minv                                      # (B, 2n, n)
