@@ -114,6 +114,25 @@ def check_square_symmetric(name: str, matrix, *, symmetric: bool = True,
     return arr
 
 
+def check_positive_definite(name: str, matrix: np.ndarray, why: str) -> np.ndarray:
+    """Raise ``ValueError`` naming ``name``, ``why`` and the smallest eigenvalue unless the
+    symmetric ``matrix`` is positive definite; returns it.
+
+    Examples
+    --------
+    >>> try:
+    ...     check_positive_definite("M", np.diag([1.0, -2.0]), "every coordinate has inertia")
+    ... except ValueError as err:
+    ...     print(err)
+    M: must be positive definite (every coordinate has inertia), got a smallest eigenvalue -2
+    """
+    smallest = float(np.linalg.eigvalsh(matrix).min()) if matrix.size else 1.0
+    if not smallest > 0.0:
+        raise ValueError(f"{name}: must be positive definite ({why}), got a smallest "
+                         f"eigenvalue {smallest:.4g}")
+    return matrix
+
+
 def parse_number(token: str, where: str) -> float:
     """A finite number read from a text file; ``ValueError`` naming ``where`` (e.g.
     ``"data.csv, line 4, column 'az'"``) and the token otherwise.

@@ -514,12 +514,13 @@ class BatchedEvaluator:
         # on a road without band limits), unless the seat's weighted acceleration (Wk
         # decays at both ends) or the spectral moments (finite at some orders where the
         # variance is not) need them
-        rows = np.flatnonzero(~(at_ends | at_modes).all(axis=0))
         seat = self.j_seat if self.weighted else None
-        if seat is not None:
-            rows = np.union1d(rows, [seat])
         if self.powers is not None:
             rows = np.arange(len(plan.outputs))
+        else:
+            rows = np.flatnonzero(~(at_ends | at_modes).all(axis=0))
+            if seat is not None:
+                rows = np.union1d(rows, [seat])
         var = np.full((B, len(plan.outputs)), np.inf)
         sums = np.empty((B, rows.size))                                    # sums of squares
         Y = self._response(B if B == 1 else self.chunk)(

@@ -521,6 +521,13 @@ def response_divergences(vehicle, road, coherence, speed: float,
     return out
 
 
+def _band_hz(road, speed: float) -> tuple[float, float]:
+    """The road's band seen at ``speed``: ``[n_min v, n_max v]`` [Hz], 0 and inf where it
+    has no limit."""
+    lo, hi = road.band_limits()
+    return (lo * speed if lo else 0.0), (hi * speed if hi else np.inf)
+
+
 def check_modes_on_grid(vehicle, road, f: np.ndarray, speed: float) -> list[str]:
     """Warn for every resonance of ``vehicle`` the road excites but the grid ``f`` leaves out.
 
@@ -563,8 +570,7 @@ def check_modes_on_grid(vehicle, road, f: np.ndarray, speed: float) -> list[str]
     []
     """
     fn, zeta = vehicle.modal_parameters()
-    lo, hi = road.band_limits()
-    f_lo, f_hi = (lo * speed if lo else 0.0), (hi * speed if hi else np.inf)
+    f_lo, f_hi = _band_hz(road, speed)
     out = (zeta < 1.0) & (fn >= f_lo) & (fn <= f_hi) & ((fn < f[0]) | (fn > f[-1]))
     if not np.any(out):
         return []
@@ -626,22 +632,20 @@ def check_input_coverage(road, f: np.ndarray, speed: float, *, min_points: int =
     lo, hi = road.band_limits()
     if lo is None and hi is None:
         return
-    f_lo, f_hi = (lo * speed if lo else 0.0), (hi * speed if hi else np.inf)
+    f_lo, f_hi = _band_hz(road, speed)
     band = f"{f_lo:.3g}–{f_hi:.3g} Hz at {speed:.4g} m/s"
     inside = int(np.count_nonzero((f >= f_lo) & (f <= f_hi)))
     if inside < min(min_points, f.size):
         apart = f[-1] < f_lo or f[0] > f_hi
         where = "lies outside" if apart else f"has {inside} point(s) inside"
         grid = "the default grid" if default_grid else "the grid"
-        if advice is not None:
-            pass
-        elif not default_grid:
+        if advice is None and not default_grid:
             advice = "give a grid with points across the band (or leave f to the default)"
-        elif f[0] > f_hi:
+        elif advice is None:
             advice = ("the default grid starts at 0.05 Hz on a road without n_min: give a "
-                      "grid that reaches down into the band, or check the speed")
-        else:
-            advice = ("the default grid stops at 1 kHz: give a grid that covers the band, "
+                      "grid that reaches down into the band, or check the speed"
+                      if f[0] > f_hi else
+                      "the default grid stops at 1 kHz: give a grid that covers the band, "
                       "or check the speed")
         raise ValueError(f"f: {grid} {f[0]:.4g}–{f[-1]:.4g} Hz {where} the road's band "
                          f"{band} (n = {lo or 0}–{hi or 'inf'} cycles/m): the responses "

@@ -3,6 +3,7 @@ and the sweep use: the vehicle, the roads, the coherence and the frequency grid.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -184,9 +185,11 @@ def build_spec(data: SpecData) -> Spec:
         for label, road in roads:
             for v in data.analysis["speeds"]:
                 try:
-                    check_input_coverage(road, f, float(v), advice=(
-                        "widen f_min/f_max across the band, or drop them for the default "
-                        "grid"))
+                    with warnings.catch_warnings():  # (the analysis warns, once)
+                        warnings.simplefilter("ignore")
+                        check_input_coverage(road, f, float(v), advice=(
+                            "widen f_min/f_max across the band, or drop them for the "
+                            "default grid"))
                 except ValueError as exc:
                     err("analysis.f_min/f_max", f"road {label!r}: "
                         + str(exc).removeprefix("f: "))

@@ -59,7 +59,13 @@ import numpy as np
 import scipy.linalg as sla
 
 from .._threads import hot_path
-from .._validate import check_finite_array, check_positive, check_square_symmetric, choice
+from .._validate import (
+    check_finite_array,
+    check_positive,
+    check_positive_definite,
+    check_square_symmetric,
+    choice,
+)
 from ..warnings import NumericalStabilityWarning, warn
 from .blocked import MAX_DOF, block_plan, run_blocked
 from .compiled import INSTALL_HINT
@@ -589,10 +595,7 @@ def newmark(M, C, K, load, dt: float, *, beta: float | None = None, gamma: float
     """
     Mm = check_square_symmetric("M", M)
     n = Mm.shape[0]
-    smallest = float(np.linalg.eigvalsh(Mm).min()) if n else 1.0
-    if not smallest > 0.0:
-        raise ValueError(f"M: must be positive definite (every coordinate needs inertia), "
-                         f"got a smallest eigenvalue {smallest:.4g}")
+    check_positive_definite("M", Mm, "every coordinate needs inertia")
     Cm = check_square_symmetric("C", C)
     Km = check_square_symmetric("K", K)
     for name, mat in (("C", Cm), ("K", Km)):

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validate import check_finite_array, check_square_symmetric
+from .._validate import check_finite_array, check_positive_definite, check_square_symmetric
 from .modes import Modes
 from .outputs import OutputMap, Outputs, frozen_complex, frozen_copy
 
@@ -163,8 +163,7 @@ class VehicleModel:
             if arr.shape != (n, n):
                 raise ValueError(f"{nm}: expected shape ({n}, {n}), got {arr.shape}")
             set_(self, nm, arr)
-        if np.linalg.eigvalsh(self.M).min() <= 0:
-            raise ValueError("M: must be positive definite (every coordinate needs inertia)")
+        check_positive_definite("M", self.M, "every coordinate needs inertia")
         set_(self, "wheels", tuple(wheels))
         N = len(self.wheels)
         for nm, mat in (("Kf", Kf), ("Cf", Cf)):
