@@ -35,6 +35,7 @@ _LAZY = {
     "Evaluator": ("evaluator", "Evaluator"),
     "analyze": ("analysis", "analyze"),
     "default_frequency_grid": ("analysis", "default_frequency_grid"),
+    "default_road_grid": ("analysis", "default_road_grid"),
     "RideIndices": ("ride", "RideIndices"),
     "ride_indices": ("ride", "ride_indices"),
     "Spectrum": ("spectra", "Spectrum"),

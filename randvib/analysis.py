@@ -25,7 +25,7 @@ from .vehicle.frf import FRF, check_grid_resolution, frf, modal_response_factor
 from .vehicle.model import VehicleModel
 
 __all__ = ["AnalysableModel", "Analysis", "analysis_bytes", "analyze", "default_f_max",
-           "default_frequency_grid"]
+           "default_frequency_grid", "default_road_grid"]
 
 
 def default_f_max(vehicle: VehicleModel) -> float:
@@ -103,6 +103,57 @@ def default_frequency_grid(vehicle: VehicleModel, *, f_min: float = 0.05,
     ratio = 1.0 + 2.0 * zeta_min / points_per_band  # geometric step
     num = int(np.ceil(np.log(f_max / f_min) / np.log(ratio))) + 1
     return np.geomspace(f_min, f_max, max(num, min_points))
+
+
+def default_road_grid(vehicles: Sequence[VehicleModel], road: RoadPSD,
+                      speed: float) -> np.ndarray:
+    """:func:`analyze`'s default grid [Hz]: it resolves every mode of every one of
+    ``vehicles`` and covers ``road``'s band at ``speed``.
+
+    The grid is :func:`default_frequency_grid` from ``min(0.05, 0.95 n_min v)`` to the
+    larger of every model's :func:`default_f_max` and ``min(1.05 n_max v, 1000)`` [Hz],
+    with the finest step any of the models asks for. A study of several designs passes
+    them all, so that one shared grid resolves the most lightly damped of them.
+
+    Parameters
+    ----------
+    vehicles : sequence of VehicleModel
+        One model, or the designs that will share the grid.
+    road : RoadPSD
+        Its band ``n_min``, ``n_max`` [cycles/m] (either may be ``None``).
+    speed : float
+        [m/s].
+
+    Returns
+    -------
+    ndarray
+        Geometric grid [Hz].
+
+    Examples
+    --------
+    A softer damper halves the quarter car's body damping ratio: the shared grid is the
+    soft design's, finer than the stiff one's.
+
+    >>> import randvib as rv
+    >>> road = rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    >>> soft, firm = rv.vehicles.quarter_car(cs=3e3), rv.vehicles.quarter_car()
+    >>> both = default_road_grid([firm, soft], road, 20.0)
+    >>> both.size == default_road_grid([soft], road, 20.0).size > default_road_grid(
+    ...     [firm], road, 20.0).size
+    True
+    >>> float(both[0]), float(both[-1])              # Hz: 0.95 n_min v, 1.05 n_max v
+    (0.05, 80.0)
+    """
+    vehicles = list(vehicles)
+    if not vehicles:
+        raise ValueError("vehicles: give at least one model")
+    v = check_speed(speed)
+    top = max(default_f_max(vehicle) for vehicle in vehicles)
+    if road.n_max is not None:          # cover the road's band at this speed (to 1 kHz)
+        top = max(top, min(1.05 * road.n_max * v, 1000.0))
+    bottom = 0.05 if road.n_min is None else min(0.05, 0.95 * road.n_min * v)
+    grids = [default_frequency_grid(vehicle, f_min=bottom, f_max=top) for vehicle in vehicles]
+    return max(grids, key=len)          # same ends: the most points is the finest step
 
 
 class Analysis:
@@ -552,15 +603,7 @@ def analyze(vehicle: VehicleModel, road: RoadPSD, speed: float = 20.0, f=None, *
         raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
     v = check_speed(speed)
     default = f is None
-    if f is None:
-        # cover the road's band at this speed too (down to n_min v, up to 1 kHz)
-        top = default_f_max(vehicle)
-        if road.n_max is not None:
-            top = max(top, min(1.05 * road.n_max * v, 1000.0))
-        bottom = 0.05 if road.n_min is None else min(0.05, 0.95 * road.n_min * v)
-        f = default_frequency_grid(vehicle, f_min=bottom, f_max=top)
-    else:
-        f = as_frequency_grid(f)
+    f = default_road_grid([vehicle], road, v) if f is None else as_frequency_grid(f)
     _check_analysis_memory(vehicle, f.size, outputs)
     check_input_coverage(road, f, v, default_grid=default)
     vehicle.check_stable(outputs)      # (its real modal form is the one analysed below)

@@ -584,7 +584,8 @@ def check_modes_on_grid(vehicle, road, f: np.ndarray, speed: float) -> list[str]
             msg = (f"f: the {fk:.4g} Hz mode ({dom}) lies {side} the grid "
                    f"{f[0]:.4g}–{f[-1]:.4g} Hz, inside the road's band {band}: the variances "
                    "miss its resonance (no trend at the grid's end shows it); extend the grid "
-                   "past it (or leave f to the default)")
+                   "past it, or leave f to the default (in a spec: [analysis] f_min and "
+                   "f_max, or neither)")
             warn(msg, GridResolutionWarning)
             messages.append(msg)
     return messages

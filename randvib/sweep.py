@@ -24,6 +24,7 @@ design (a bad parameter) is raised, naming the design.
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
 import os
 from collections.abc import Callable, Mapping, Sequence
@@ -34,7 +35,7 @@ from threadpoolctl import threadpool_limits
 from ._budget import check_memory
 from ._validate import check_speed
 from .active.closed_loop import UnstableClosedLoop
-from .analysis import AnalysableModel, Analysis, analyze
+from .analysis import AnalysableModel, Analysis, analyze, default_road_grid
 from .batched import affine_plan, batched_indices, worst_resolution
 from .fatigue.index import DamageSettings
 from .indices import index_names as registry_index_names
@@ -46,6 +47,7 @@ from .road.psd import RoadPSD
 from .sweep_result import SweepResult, write_sweep_files
 from .vehicle.frf import MIN_POINTS_PER_BAND
 from .vehicle.library import MODELS
+from .vehicle.model import VehicleModel
 from .warnings import (
     GridResolutionWarning,
     InfiniteVarianceWarning,
@@ -369,8 +371,8 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]] | None
     road : RoadPSD
     speed : float or sequence of float
         [m/s]. A sequence adds ``"speed"`` as the last axis of the grid (all speeds share
-        one frequency grid: ``f``, or the first design's default grid at the highest speed,
-        which covers the road's band at every lower one).
+        one frequency grid: ``f``, or the default grid at the highest speed, which covers
+        the road's band at every lower one).
     designs : dict, optional
         ``{name: values}`` of equal length: design ``i`` takes the ``i``-th value of every
         parameter (a Latin hypercube or Sobol' sample of :mod:`scipy.stats.qmc` scaled to
@@ -394,9 +396,12 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]] | None
     method : {"auto", "batched", "reference"}
         ``"auto"`` evaluates chunks of designs together (:mod:`randvib.batched`) when the
         swept parameters enter the matrices affinely, else design by design
-        (``"reference"``). All designs share one frequency grid: ``f``, or the default grid
-        of the first design. Closed loops and nonlinear models always run design by design
-        (``"batched"`` is refused for them).
+        (``"reference"``). All designs share one frequency grid: ``f``, or a default grid
+        that resolves the most lightly damped of the probed designs (every corner of a
+        grid of up to 6 parameters, else up to 64 designs spread over the table;
+        :func:`~randvib.analysis.default_road_grid`); for closed loops and nonlinear
+        models, the first design's default. Closed loops and nonlinear models always run
+        design by design (``"batched"`` is refused for them).
     linearization : mapping, optional
         ``tol``, ``max_iter``, ``relaxation`` of the statistical linearization of nonlinear
         designs (:func:`randvib.nonlinear.linearize`); refused for linear models.
@@ -504,6 +509,45 @@ def _design_bytes(n_parameters: int) -> float:
     return 8.0 * (n_parameters + 2 * 16)
 
 
+#: A study without ``f`` probes this many designs at most for its shared default grid.
+MAX_GRID_PROBES = 64
+
+
+def _grid_probes(table) -> np.ndarray:
+    """The designs whose default grids set a study's shared grid ``(k, P)``: every corner
+    of a parameter grid of up to 6 parameters (a damping ratio that varies monotonically
+    with the parameters is smallest at a corner of the box), else up to
+    :data:`MAX_GRID_PROBES` designs spread evenly over the table, its first included."""
+    names, values, grid = table
+    if grid is not None and 2 ** len(names) <= MAX_GRID_PROBES:
+        ends = [(min(grid[k]), max(grid[k])) for k in names]
+        return np.unique(np.array(list(itertools.product(*ends)), dtype=float), axis=0)
+    rows = np.linspace(0, len(values) - 1, min(len(values), MAX_GRID_PROBES))
+    return values[np.unique(np.rint(rows).astype(int))]
+
+
+def _study_grid(make, base, table, road, speed) -> np.ndarray | None:
+    """The default grid [Hz] shared by a study's designs (:func:`default_road_grid` of the
+    probes of :func:`_grid_probes` at the highest speed), or ``None`` for closed loops and
+    nonlinear models (they take the first design's default)."""
+    names, values, _ = table
+    base = dict(base or {})
+    first = build_design(make, base, dict(zip(names, values[0].tolist(), strict=True)))
+    if not isinstance(first, VehicleModel):
+        return None
+    models = [first]
+    for row in _grid_probes(table):
+        if np.array_equal(row, values[0]):
+            continue
+        try:
+            model = build_design(make, base, dict(zip(names, row.tolist(), strict=True)))
+        except (ValueError, TypeError, ArithmeticError):
+            continue        # (the study meets this design again and handles it there)
+        if isinstance(model, VehicleModel):
+            models.append(model)
+    return default_road_grid(models, road, speed)
+
+
 def _probe(make, base, first, road, speed, f, coherence,
            linearization) -> tuple[Analysis, object]:
     """The analysis and the model of the first design (it sets the study's grid and checks
@@ -533,12 +577,14 @@ def _sweep_grid(vehicle, table, road, speed, *, indices, base, coherence, f, exe
     if method not in ("auto", "batched", "reference"):
         raise ValueError(f"method: must be 'auto', 'batched' or 'reference', got {method!r}")
     first = dict(zip(names, values[0].tolist(), strict=True))
+    if f is None:
+        f = _study_grid(make, base, table, road, check_speed(speed))
     probe_res, probe_model = _probe(make, base, first, road, speed, f, coherence,
                                     linearization)
     probe = RideIndices.from_analysis(probe_res, fatigue=fatigue)
     for name in indices:
         index_value(probe, name)
-    f = probe_res.f  # one grid for every design (the first design's default if not given)
+    f = probe_res.f  # one grid for every design
     workers = workers or 1
     n = len(values)
     chunk = chunk_size or (max(1, int(np.ceil(n / (4 * workers)))) if executor else 480)
@@ -597,9 +643,11 @@ def _sweep_speeds(vehicle, table, road, speeds, *, f, base, coherence, lineariza
         check_speed(v)
     if f is None:  # one grid for all: the default at the highest speed covers every band
         make = MODELS[vehicle] if isinstance(vehicle, str) else vehicle
-        first = dict(zip(names, values[0].tolist(), strict=True))
-        f = _probe(make, dict(base or {}), first, road, max(speeds), None, coherence,
-                   linearization)[0].f
+        f = _study_grid(make, base, table, road, max(speeds))
+        if f is None:
+            first = dict(zip(names, values[0].tolist(), strict=True))
+            f = _probe(make, dict(base or {}), first, road, max(speeds), None, coherence,
+                       linearization)[0].f
     runs = [_sweep_grid(vehicle, table, road, v, f=f, base=base, coherence=coherence,
                         linearization=linearization, **kw) for v in speeds]
     parts = [part for part, _ in runs]

@@ -306,6 +306,69 @@ def test_bad_sweeps():
         index_value(ri, "dlc.FL")
 
 
+# ---------------------------------------------------------------- the shared default grid
+
+XIA_GRID = {"ks": [400e3, 700e3, 1000e3, 1300e3, 1600e3], "cs": [6e3, 15e3, 24e3]}
+ROAD_B = rv.road.ISO8608("B", n_min=0.011, n_max=2.83)
+
+
+def test_default_grid_resolves_the_most_lightly_damped_design():
+    """Xia et al.'s ks x cs study at 36 km/h: the stiffest, least damped corner (ks = 1.6e6,
+    cs = 6e3, body zeta = 0.0164) needs the finest grid; the first design's default grid
+    (zeta = 0.0526) leaves it 4 points across its half-power band (warned)."""
+    zeta = {(ks, cs): float(rv.vehicles.quarter_car(ks=ks, cs=cs).modes().damping_ratio.min())
+            for ks in XIA_GRID["ks"] for cs in XIA_GRID["cs"]}
+    assert min(zeta, key=zeta.get) == (1.6e6, 6e3)
+    kw = dict(indices=["dlc.W", "body_accel_rms"], progress=False)
+    res = sweep("quarter_car", XIA_GRID, ROAD_B, 10.0, **kw)   # (a warning fails the test)
+    lightest = rv.vehicles.quarter_car(ks=1.6e6, cs=6e3)
+    np.testing.assert_array_equal(res.f, rv.default_road_grid([lightest], ROAD_B, 10.0))
+    first = rv.analyze(rv.vehicles.quarter_car(ks=400e3, cs=6e3), ROAD_B, 10.0).f
+    assert first.size < res.f.size
+    with pytest.warns(rv.warnings.GridResolutionWarning, match="f: 1 of 15 designs"):
+        coarse = sweep("quarter_car", XIA_GRID, ROAD_B, 10.0, f=first, **kw)
+    # the lightest design's indices: the shared grid gives what its own default gives (the
+    # coarse grid's differ by 1e-5: small here, but grid-dependent)
+    direct = rv.ride_indices(lightest, ROAD_B, 10.0).dlc["W"]
+    assert res.array("dlc.W")[-1, 0] == pytest.approx(direct, rel=1e-9)
+    assert abs(coarse.array("dlc.W")[-1, 0] / direct - 1.0) > 1e-6
+    # over several speeds: the grid of the highest speed
+    by_speed = sweep("quarter_car", XIA_GRID, ROAD_B, [5.0, 10.0], **kw)
+    np.testing.assert_array_equal(by_speed.f, res.f)
+
+
+@pytest.mark.parametrize(("parameters", "designs", "rows"), [
+    ({"ks": [1.0, 2.0, 3.0], "cs": [4.0, 5.0]}, None, [[1, 4], [1, 5], [3, 4], [3, 5]]),
+    (None, {"ks": [3.0, 1.0, 2.0], "cs": [6.0, 5.0, 4.0]}, [[3, 6], [1, 5], [2, 4]]),
+])
+def test_grid_probes_are_the_corners_or_every_listed_design(parameters, designs, rows):
+    from randvib.sweep import _design_table, _grid_probes
+
+    probes = _grid_probes(_design_table(parameters, designs))
+    np.testing.assert_array_equal(probes, np.array(rows, dtype=float))
+
+
+@pytest.mark.parametrize("n_parameters", [7, 0])
+def test_large_tables_probe_64_spread_designs(n_parameters):
+    """Beyond 2^6 corners (or for a long design list): 64 designs spread evenly, the first
+    and the last among them."""
+    from randvib.sweep import MAX_GRID_PROBES, _design_table, _grid_probes
+
+    if n_parameters:
+        table = _design_table({f"p{i}": [1.0, 2.0] for i in range(n_parameters)}, None)
+    else:
+        table = _design_table(None, {"ks": np.arange(1.0, 1001.0)})
+    probes = _grid_probes(table)
+    assert len(probes) == MAX_GRID_PROBES
+    np.testing.assert_array_equal(probes[[0, -1]], table[1][[0, -1]])
+    assert np.all(np.diff(probes[:, 0]) >= 0) and len(np.unique(probes, axis=0)) == 64
+
+
+def test_default_road_grid_needs_a_model():
+    with pytest.raises(ValueError, match="vehicles: give at least one model"):
+        rv.default_road_grid([], ROAD_B, 10.0)
+
+
 # ---------------------------------------------------------------- design lists
 
 def test_design_list_equals_the_grid_on_the_same_points():

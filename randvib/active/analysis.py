@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_frequency_grid, check_speed
-from ..analysis import Analysis, default_f_max, default_frequency_grid
+from ..analysis import Analysis, default_road_grid
 from ..divergence import DEEP_DECADES, check_input_coverage, effective_order, reads_deep_band
 from ..road.coherence import FullyCorrelated
 from ..road.excitation import excitation
@@ -76,14 +76,7 @@ def analyze_closed_loop(loop, road: RoadPSD, speed: float = 20.0, f=None, *, coh
         raise TypeError(f"road: must be a road PSD model (RoadPSD), got {type(road).__name__}")
     v = check_speed(speed)
     default = f is None
-    if f is None:
-        top = default_f_max(loop)
-        if road.n_max is not None:
-            top = max(top, min(1.05 * road.n_max * v, 1000.0))
-        bottom = 0.05 if road.n_min is None else min(0.05, 0.95 * road.n_min * v)
-        f = default_frequency_grid(loop, f_min=bottom, f_max=top)
-    else:
-        f = as_frequency_grid(f)
+    f = default_road_grid([loop], road, v) if f is None else as_frequency_grid(f)
     check_input_coverage(road, f, v, default_grid=default)
     coherence = FullyCorrelated() if coherence is None else coherence
     S_in = excitation(road, f, v, loop.wheel_positions, coherence=coherence)

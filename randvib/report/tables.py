@@ -55,10 +55,16 @@ class Table:
 def fmt(x, digits: int = 3) -> str:
     """A number with ``digits`` significant digits; None or NaN as a dash, inf as ∞.
 
+    The number is first rounded to 12 significant digits, so that values equal up to
+    round-off print alike (the full car's rear static loads are 64174.99999999999 and
+    64175.00000000001 N).
+
     Examples
     --------
     >>> fmt(0.123456), fmt(None), fmt(float("inf")), fmt(2.5e-13)
     ('0.123', '–', '∞', '2.5e-13')
+    >>> fmt(64174.99999999999 / 1e3, 4), fmt(64175.00000000001 / 1e3, 4)
+    ('64.17', '64.17')
     """
     if x is None:
         return "–"
@@ -67,7 +73,7 @@ def fmt(x, digits: int = 3) -> str:
         return "–"
     if np.isinf(x):
         return "∞" if x > 0 else "−∞"
-    return f"{x:.{digits}g}"
+    return f"{float(f'{x:.12g}'):.{digits}g}"
 
 
 def fmt_probability(p, floor: float = 1e-12) -> str:
