@@ -174,6 +174,11 @@ class BatchedIndices:
     infinite : ndarray of bool, (designs,)
         Designs with an index that is infinite in theory (an undamped mode, a white-noise
         limit of the road; see :mod:`randvib.divergence`), reported as ``inf``.
+    unstable : ndarray of bool, (designs,)
+        Designs with an eigenvalue of positive real part (no stationary response): their
+        indices are NaN.
+    worst_eigenvalue : ndarray of complex, (designs,)
+        Each design's eigenvalue with the largest real part [1/s].
 
     Examples
     --------
@@ -189,14 +194,16 @@ class BatchedIndices:
     >>> P0 = rv.vehicles.quarter_car().static_loads["W"]                      # N
     >>> bool(np.allclose(out.values["dlc.W"], out.values["tire_force_rms.W"] / P0))
     True
-    >>> out.infinite.tolist(), out.worst_mode.shape
-    ([False, False], (2, 2))
+    >>> out.infinite.tolist(), out.unstable.tolist(), out.worst_mode.shape
+    ([False, False], [False, False], (2, 2))
     """
 
     values: dict[str, np.ndarray]
     resolution: np.ndarray
     worst_mode: np.ndarray
     infinite: np.ndarray
+    unstable: np.ndarray
+    worst_eigenvalue: np.ndarray
 
 
 def worst_resolution(fn: np.ndarray, zeta: np.ndarray, f: np.ndarray):
@@ -450,6 +457,8 @@ class BatchedEvaluator:
         resolution = np.empty(B_all, dtype=int)
         worst_mode = np.empty((B_all, 2))
         infinite = np.zeros(B_all, dtype=bool)
+        unstable = np.zeros(B_all, dtype=bool)
+        worst_lam = np.empty(B_all, dtype=complex)
         step = max(1, min(self.chunk, B_all))
         for start in range(0, B_all, step):
             part = self.chunk_stats(values[start:start + step])
@@ -457,13 +466,18 @@ class BatchedEvaluator:
                 return None
             stats, maps, bad = part
             B = len(maps.c0)
+            chunk = slice(start, start + B)
             fn, zeta = maps.modal_parameters()
-            resolution[start:start + B], worst_mode[start:start + B] = worst_resolution(
-                fn, zeta, self.f)
-            infinite[start:start + B] = bad
+            resolution[chunk], worst_mode[chunk] = worst_resolution(fn, zeta, self.f)
+            unstable[chunk], worst_lam[chunk] = maps.unstable()
+            infinite[chunk] = bad
             for name, values_of_chunk in evaluate(self.indices, stats).items():
-                table[name][start:start + B] = values_of_chunk
-        return BatchedIndices(table, resolution, worst_mode, infinite)
+                table[name][chunk] = values_of_chunk
+        if unstable.any():      # no stationary response: no indices, no grid check
+            for column in table.values():
+                column[unstable] = np.nan
+            resolution[unstable], infinite[unstable] = -1, False
+        return BatchedIndices(table, resolution, worst_mode, infinite, unstable, worst_lam)
 
     def chunk_stats(self, values: np.ndarray):
         """``(IndexStats, RealModalMaps, infinite (B,))`` of one chunk (B <= chunk), or None

@@ -87,7 +87,11 @@ class Constraint:
 def _from_string(text: str) -> Constraint:
     m = _RANGE.match(text)
     if m:
-        return Constraint(m.group(3), float(m.group(1)), float(m.group(5)))
+        low, high = float(m.group(1)), float(m.group(5))
+        if low > high:
+            raise ValueError(f"constraints: {text!r}: low {low!r} > high {high!r} (no value "
+                             "satisfies it)")
+        return Constraint(m.group(3), low, high)
     m = _ONE.match(text)
     if m:
         name, op, value = m.group(1), m.group(2), float(m.group(3))

@@ -330,6 +330,28 @@ class DutyCycleEvaluator:
         """
         return self.evaluators[0].design(x)
 
+    def check_designs(self, designs) -> None:
+        """Raise the factory's error unless it accepts every design
+        (:meth:`randvib.evaluator.Evaluator.check_designs`; the conditions share the
+        factory).
+
+        Parameters
+        ----------
+        designs : array_like (B, P) or dict of array_like
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> from randvib.duty_cycle import Condition, DutyCycleEvaluator
+        >>> cycle = [Condition(rv.road.ISO8608("B", n_min=0.011, n_max=2.83), 25.0, 1.0)]
+        >>> ev = DutyCycleEvaluator("quarter_car", cycle, ["dlc.W"], parameters=["ks"])
+        >>> ev.check_designs({"ks": [-1e4]})
+        Traceback (most recent call last):
+        ...
+        ValueError: design {'ks': -10000.0}: stroke.W.k: must be >= 0, got -10000.0
+        """
+        self.evaluators[0].check_designs(designs)
+
     def __call__(self, design) -> dict[str, float]:
         """Indices of one design over the cycle."""
         per = [ev(design) for ev in self.evaluators]

@@ -19,7 +19,8 @@ design linearized to its own fixed point, on the same grid and road); the values
 of :func:`randvib.analyze`, and gradients are not available on that route (use a
 derivative-free method). A design without a fixed point raises
 :class:`~randvib.nonlinear.LinearizationDidNotConverge` naming it (an optimiser cannot use
-NaN).
+NaN); so does a design the factory refuses (its own error: a negative spring), and an
+unstable one (:class:`~randvib.vehicle.UnstableVehicle`).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from __future__ import annotations
 import inspect
 import time
 from collections.abc import Callable, Mapping, Sequence
+from typing import NoReturn
 
 import numpy as np
 
@@ -37,9 +39,11 @@ from .gradients import IndexGradients, index_gradients
 from .indices import REGISTRY, parse_index_name
 from .nonlinear import LinearizationDidNotConverge
 from .ride import RideIndices
-from .sweep import analyze_design, build_design, index_value
+from .sweep import ParameterRanges, analyze_design, build_design, index_value
 from .vehicle.frf import MIN_POINTS_PER_BAND, half_power_points
 from .vehicle.library import MODELS
+from .vehicle.model import UnstableVehicle, unstable_reason
+from .vehicle.realmodal import real_modal_maps
 from .warnings import GridResolutionWarning, warn
 
 __all__ = ["Evaluator"]
@@ -184,6 +188,8 @@ class Evaluator:
                 "(or one moves a wheel): the evaluator needs stiffnesses, dampers, masses or "
                 "inertias (use rv.sweep's reference path for the others)")
         self.plan = plan
+        self._ranges = ParameterRanges(self.factory, self.base, self.parameters,
+                                       [self.reference[k] for k in self.parameters])
         self._batched = BatchedEvaluator(plan, road, speed, coherence, self.f, self.indices,
                                          excitation_spectrum=probe.excitation, fatigue=fatigue)
 
@@ -260,6 +266,40 @@ class Evaluator:
         return X
 
     # ------------------------------------------------------------------ evaluation
+    def check_designs(self, designs) -> None:
+        """Raise the factory's error (naming the design) unless it accepts every design.
+
+        The batched path evaluates designs without building their models; this applies the
+        factory's checks of single parameters to them (:class:`~randvib.sweep.ParameterRanges`:
+        at most two builds per parameter beyond the values already accepted).
+
+        Parameters
+        ----------
+        designs : array_like (B, P) or dict of array_like
+
+        Raises
+        ------
+        ValueError
+            For a value the factory refuses, or NaN.
+
+        Examples
+        --------
+        >>> import randvib as rv
+        >>> ev = rv.Evaluator("quarter_car", rv.road.ISO8608("C", n_min=0.011, n_max=2.83),
+        ...                   20.0, ["dlc.W"], parameters=["cs", "ks"])
+        >>> ev.check_designs({"cs": [5e3, 15e3]})
+        >>> ev.check_designs({"ks": [-1e4]})
+        Traceback (most recent call last):
+        ...
+        ValueError: design {'cs': 15000.0, 'ks': -10000.0}: stroke.W.k: must be >= 0, got -10000.0
+        """
+        X = self._matrix(designs)
+        if self._batched is not None:
+            self._ranges.check(X)
+            return
+        for x in X:
+            build_design(self.factory, self.base, self.design(x))
+
     def batch(self, designs) -> dict[str, np.ndarray]:
         """Indices of many designs at once: rows of an array (B, P), or a dict of equal-length
         arrays per parameter.
@@ -284,15 +324,24 @@ class Evaluator:
         X = self._matrix(designs)
         if self._batched is None:
             return self._per_design(X)
+        self._ranges.check(X)       # the factory's checks (the batched path builds no model)
         start = time.perf_counter()
         table = self._batched(X)
         self.elapsed += time.perf_counter() - start
         if table is None:
             raise ValueError("designs: some modes do not pair into well-conditioned real "
                              "blocks (near-defective damping); evaluate them with rv.sweep")
+        if table.unstable.any():    # an optimiser cannot use NaN
+            d = int(np.flatnonzero(table.unstable)[0])
+            self._refuse_unstable(X[d], table.worst_eigenvalue[d])
         self.evaluations += len(X)
         self._check_resolution(table.resolution)
         return table.values
+
+    def _refuse_unstable(self, x: np.ndarray, eigenvalue: complex) -> NoReturn:
+        name = self._batched.plan.vehicle if self._batched is not None else self.vehicle_name
+        raise UnstableVehicle(f"design {self.design(x)}: vehicle: model {name!r} is "
+                              f"{unstable_reason(eigenvalue)}")
 
     def _per_design(self, X: np.ndarray) -> dict[str, np.ndarray]:
         """Indices of the rows of ``X`` one design at a time (:func:`analyze_design`)."""
@@ -411,7 +460,8 @@ class Evaluator:
         Raises
         ------
         ValueError
-            For closed loops and nonlinear models (no batched path).
+            For closed loops and nonlinear models (no batched path), a design the factory
+            refuses, or an unstable design (:class:`~randvib.vehicle.UnstableVehicle`).
 
         Examples
         --------
@@ -428,6 +478,12 @@ class Evaluator:
                              f"vehicle model; {self.vehicle_name!r} builds closed loops or "
                              "nonlinear models, evaluated design by design: optimise with a "
                              "derivative-free method or on the values (ev(design))")
+        self._ranges.check(x[None])
+        maps = real_modal_maps(*self._batched.plan.matrices(x[None]))
+        if maps is not None:
+            unstable, worst = maps.unstable()
+            if unstable[0]:
+                self._refuse_unstable(x, worst[0])
         start = time.perf_counter()
         out = index_gradients(self._batched, x)
         self.elapsed += time.perf_counter() - start

@@ -318,4 +318,12 @@ def _bounds(ev, bounds, scale) -> list[tuple[float | None, float | None]]:
         if lo is not None and hi is not None and lo > hi:
             raise ValueError(f"bounds: {p!r}: low {lo!r} > high {hi!r}")
         out.append((None if lo is None else lo / s, None if hi is None else hi / s))
+    # the box's ends must be designs the factory accepts (a negative spring is no design)
+    ends = [ev.vector({p: v}) for p, pair in zip(names, pairs, strict=True) for v in pair
+            if v is not None and np.isfinite(v)]
+    if ends:
+        try:
+            ev.check_designs(np.array(ends))
+        except ValueError as exc:
+            raise ValueError(f"bounds: {exc}") from exc
     return out

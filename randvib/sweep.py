@@ -47,7 +47,7 @@ from .road.psd import RoadPSD
 from .sweep_result import SweepResult, write_sweep_files
 from .vehicle.frf import MIN_POINTS_PER_BAND
 from .vehicle.library import MODELS
-from .vehicle.model import VehicleModel
+from .vehicle.model import UnstableVehicle, VehicleModel, unstable_reason
 from .warnings import (
     GridResolutionWarning,
     InfiniteVarianceWarning,
@@ -184,6 +184,66 @@ def build_design(factory: Callable, base: Mapping, design: Mapping):
         raise type(exc)(f"design {shown}: {message}") from exc
 
 
+class ParameterRanges:
+    """The values of each parameter a factory has accepted, so that designs evaluated
+    without building their models (the batched path) still meet the factory's checks.
+
+    The factory validates single parameters (a stiffness, damper or mass must be >= 0 or
+    > 0), so the values it accepts form an interval per parameter: :meth:`check` builds
+    the design holding a parameter's smallest (largest) value only when that value lies
+    below (above) the accepted interval, at most 2 builds per parameter. A design that is
+    valid but unstable is found by the evaluation itself (NaN in a sweep).
+
+    Parameters
+    ----------
+    factory : callable
+        ``f(**params) -> model``.
+    base : mapping
+        Fixed keyword arguments.
+    names : sequence of str
+        The swept parameters.
+    accepted : array_like (P,)
+        A design the factory has accepted [SI units].
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> ranges = ParameterRanges(rv.vehicles.quarter_car, {}, ["ks"], [1e6])
+    >>> ranges.check(np.array([[5e5], [2e6]]))            # two builds: both accepted
+    >>> ranges.lower.tolist(), ranges.upper.tolist()
+    ([500000.0], [2000000.0])
+    >>> ranges.check(np.array([[-1e4]]))
+    Traceback (most recent call last):
+    ...
+    ValueError: design {'ks': -10000.0}: stroke.W.k: must be >= 0, got -10000.0
+    """
+
+    def __init__(self, factory: Callable, base: Mapping, names: Sequence[str], accepted):
+        self.factory, self.base, self.names = factory, dict(base), list(names)
+        self.lower = np.array(accepted, dtype=float).ravel()
+        self.upper = self.lower.copy()
+
+    def check(self, values: np.ndarray) -> None:
+        """Raise (:func:`build_design`'s error, naming the design) unless the factory
+        accepts the designs ``values`` (B, P) [SI units]; NaN or inf is refused as such."""
+        values = np.atleast_2d(np.asarray(values, dtype=float))
+        finite = np.isfinite(values)
+        if not finite.all():
+            d, j = np.argwhere(~finite)[0]
+            raise ValueError(f"design {self._design(values[d])}: {self.names[j]}: must be "
+                             f"finite, got {float(values[d, j])}")
+        for rows in (values.argmin(axis=0), values.argmax(axis=0)):
+            for j, d in enumerate(rows):
+                if self.lower[j] <= values[d, j] <= self.upper[j]:
+                    continue
+                build_design(self.factory, self.base, self._design(values[d]))
+                self.lower = np.minimum(self.lower, values[d])
+                self.upper = np.maximum(self.upper, values[d])
+
+    def _design(self, row) -> dict[str, float]:
+        return dict(zip(self.names, (float(v) for v in row), strict=True))
+
+
 def analyze_design(model, road: RoadPSD, speed: float, f=None, *,
                    coherence: Coherence | None = None, check_grid: bool = False,
                    linearization: Mapping | None = None) -> Analysis:
@@ -259,6 +319,12 @@ def _evaluate_job(factory, base, names, values, road, speed, coherence, f, indic
         if table is not None:
             report = _under_resolved(names, values, table.resolution, table.worst_mode)
             report["infinite"] = int(table.infinite.sum())
+            report["failures"] = [
+                {"design": {**dict(zip(names, values[d].tolist(), strict=True)),
+                            "speed": float(speed)},
+                 "reason": f"vehicle: model {plan.vehicle!r} is "
+                           f"{unstable_reason(table.worst_eigenvalue[d])}"}
+                for d in np.flatnonzero(table.unstable)]
             return {name: table.values[name] for name in indices}, report
         if method == "batched":
             raise ValueError("method: the batched path does not apply to this sweep "
@@ -272,7 +338,8 @@ def _evaluate_job(factory, base, names, values, road, speed, coherence, f, indic
             model = build_design(make, base, design)
             res = analyze_design(model, road, speed, f, coherence=coherence,
                                  linearization=linearization)
-        except (LinearizationDidNotConverge, UnstableClosedLoop) as exc:  # NaN, with why
+        except (LinearizationDidNotConverge, UnstableClosedLoop,
+                UnstableVehicle) as exc:                                # NaN, with why
             failures.append({"design": {**design, "speed": float(speed)},
                              "reason": str(exc)})
             continue
@@ -318,8 +385,8 @@ def _warn_failures(failures: list[dict], n_designs: int) -> None:
     first = failures[0]
     design = ", ".join(f"{k}={v:.6g}" for k, v in first["design"].items())
     warn(f"designs: {len(failures)} of {n_designs} designs have no stationary response "
-         f"(no statistical-linearization fixed point, or an unstable closed loop); their "
-         f"indices are NaN (the reasons are in result.meta['failures']; first: {design}: "
+         "(an unstable model or closed loop, or no statistical-linearization fixed point); "
+         f"their indices are NaN (the reasons are in result.meta['failures']; first: {design}: "
          f"{first['reason']})", NumericalStabilityWarning)
 
 
@@ -478,9 +545,12 @@ def _design_table(parameters, designs) -> tuple[list[str], np.ndarray, dict | No
     names = list(source)
     cols = {k: np.asarray(source[k], dtype=float).ravel() for k in names}
     for k, vals in cols.items():
+        where = "designs" if designs is not None else "parameters"
         if not vals.size:
-            raise ValueError(f"{'designs' if designs is not None else 'parameters'}: {k!r} "
-                             "has no values")
+            raise ValueError(f"{where}: {k!r} has no values")
+        if not np.all(np.isfinite(vals)):
+            raise ValueError(f"{where}: {k!r} must be finite, got "
+                             f"{float(vals[~np.isfinite(vals)][0])}")
     if designs is not None:
         sizes = {k: v.size for k, v in cols.items()}
         if len(set(sizes.values())) > 1:
@@ -602,6 +672,8 @@ def _sweep_grid(vehicle, table, road, speed, *, indices, base, coherence, f, exe
             raise ValueError("method: the batched path does not apply to this sweep (a "
                              "parameter enters the matrices non-affinely or moves a wheel, "
                              "or an index is not available on it)")
+        if plan is not None:    # the factory's own checks, for the designs it never builds
+            ParameterRanges(make, base, names, values[0]).check(values)
     # BLAS threads per worker process: the cores shared out among the workers
     blas_threads = None if executor is None else max(1, (os.cpu_count() or 1) // workers)
     tasks = [(vehicle, base, names, values[i:i + chunk], road, speed, coherence, f,

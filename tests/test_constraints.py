@@ -45,3 +45,10 @@ def test_mask_counts_bounds_as_feasible_and_nan_never():
 def test_bad_constraints_name_the_input(spec, error, match):
     with pytest.raises(error, match=match):
         parse_constraints(spec)
+
+
+def test_a_string_range_with_low_above_high_is_refused():
+    """It used to be accepted and never satisfied (the dict form was refused)."""
+    with pytest.raises(ValueError, match=r"constraints: '0.5 <= max.dlc <= 0.1': low 0.5 > "
+                                         r"high 0.1"):
+        parse_constraints(["0.5 <= max.dlc <= 0.1"])

@@ -85,6 +85,69 @@ def test_bad_designs(ev):
         ev.batch(np.ones((2, 3)))
 
 
+def sdof(c=800.0, k=160e3, m=400.0):
+    """A body on its tire whose damping may be negative (no check): unstable for c < 0."""
+    tire = rv.vehicle.Wheel("W", 0.0, 0.0, k, 0.0, "body", m * 9.80665)
+    return rv.vehicle.VehicleModel.from_matrices([[m]], [[c]], [[k]], [[k]], [[0.0]],
+                                                 wheels=[tire], dofs=["body.z"])
+
+
+QUARTER = dict(parameters=["ks", "cs", "ms"])
+
+
+@pytest.mark.parametrize(("design", "match"), [
+    ({"ks": -1e4}, "design {'ks': -10000.0, .*}: stroke.W.k: must be >= 0, got -10000.0"),
+    ({"cs": -5e4}, "stroke.W.c: must be >= 0, got -50000.0"),
+    ({"ms": 0.0}, "body.mass: must be > 0, got 0.0"),
+    ({"ms": -100.0}, "body.mass: must be > 0, got -100.0"),
+    ({"cs": float("nan")}, "cs: must be finite, got nan"),
+])
+def test_designs_the_factory_refuses_are_refused(design, match):
+    """The batched path builds no model: it used to return finite indices for a negative
+    spring (body acceleration 0.77 m/s², the reference design's is 2.95) and let minimize
+    converge onto ks = -3078 N/m."""
+    ev = rv.Evaluator("quarter_car", ROAD, 20.0, ["body_accel_rms"], **QUARTER)
+    for call in (ev, ev.gradients, ev.check_designs):
+        with pytest.raises(ValueError, match=match):
+            call(design)
+    assert ev.evaluations == 0
+
+
+def test_bounds_the_factory_refuses_are_refused_before_optimising():
+    ev = rv.Evaluator("quarter_car", ROAD, 20.0, ["body_accel_rms"], parameters=["ks"])
+    with pytest.raises(ValueError, match="bounds: design {'ks': -1000000.0}: stroke.W.k: "
+                                         "must be >= 0"):
+        ev.minimize("body_accel_rms", bounds={"ks": (-1e6, 2e6)})
+    assert ev.evaluations == 0
+
+
+def test_accepted_values_are_remembered():
+    """At most two builds per parameter beyond the values already accepted."""
+    built = []
+
+    def car(ks=1e6, cs=15e3):
+        built.append((ks, cs))
+        return rv.vehicles.quarter_car(ks=ks, cs=cs)
+
+    ev = rv.Evaluator(car, ROAD, 20.0, ["dlc.W"], parameters=["ks", "cs"])
+    before = len(built)
+    ev.batch({"ks": [5e5, 8e5, 2e6], "cs": [5e3, 1e4, 2e4]})
+    assert len(built) - before <= 4
+    before = len(built)
+    ev.batch({"ks": [6e5, 1.5e6], "cs": [6e3, 1.5e4]})   # inside the accepted ranges
+    assert len(built) == before
+
+
+def test_unstable_design_raises_naming_it():
+    ev = rv.Evaluator(sdof, ROAD, 20.0, ["dlc.W"], parameters=["c"])
+    assert ev({"c": 400.0})["dlc.W"] > 0
+    for call in (ev, ev.gradients):
+        with pytest.raises(rv.vehicle.UnstableVehicle,
+                           match=r"design \{'c': -800.0\}: vehicle: model 'custom' is "
+                                 r"unstable: the eigenvalue 1\+19.97i 1/s"):
+            call({"c": -800.0})
+
+
 def test_under_resolved_design_warns_once():
     ev = rv.Evaluator("quarter_car", ROAD, 20.0, ["dlc.W"], parameters=["cs"])
     with pytest.warns(rv.warnings.GridResolutionWarning, match="pass a finer f"):

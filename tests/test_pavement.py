@@ -1,5 +1,7 @@
 """Pavement follow-up FRFs against closed forms, contour integration and the time domain."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -43,6 +45,35 @@ def test_static_limit_is_hetenyi():
     np.testing.assert_allclose(H[0].real, beam.static_deflection(x), rtol=0,
                                atol=1e-6 * beam.static_deflection(0.0))
     np.testing.assert_allclose(H[0].imag, 0.0, atol=1e-12)
+
+
+@pytest.mark.reference(
+    source="scipy.integrate.quad (QAWF) of the Fourier integral P/pi int cos(kx) / "
+           "(EI k^4 + G k^2 + k) dk",
+    quantity="static deflection of a beam on a Pasternak foundation (shear layer G)",
+    tolerance="atol 1e-7 of the peak", agreement="QAWF at epsabs 1e-24")
+@pytest.mark.parametrize("shear", [5e6, 5e7, 2.0 * np.sqrt(BEAM["EI"] * BEAM["k"]), 1e9])
+def test_pasternak_static_deflection_against_quadrature(shear):
+    """Complex-conjugate roots, the double root G² = 4 EI k and real roots; the Winkler
+    formula (which used to be returned whatever G) is 34 % off at G = 5e7 N."""
+    from scipy import integrate
+
+    beam = BeamOnFoundation(**BEAM, shear=shear)
+    x = np.array([0.0, 0.5, 1.3, 4.0, 9.0])
+
+    def quad(xi):
+        g = lambda kap: 1.0 / (beam.EI * kap ** 4 + shear * kap ** 2 + beam.k)   # noqa: E731
+        if xi == 0:
+            return integrate.quad(g, 0, np.inf, epsabs=1e-24, epsrel=1e-12)[0] / np.pi
+        with warnings.catch_warnings():   # (QAWF's own notes at this tight tolerance)
+            warnings.simplefilter("ignore", integrate.IntegrationWarning)
+            return integrate.quad(g, 0, np.inf, weight="cos", wvar=xi, epsabs=1e-24,
+                                  limlst=200)[0] / np.pi
+
+    ref = np.array([quad(xi) for xi in x])
+    np.testing.assert_allclose(beam.static_deflection(x), ref, rtol=0, atol=1e-7 * ref[0])
+    np.testing.assert_allclose(beam.static_deflection(-x), ref, rtol=0, atol=1e-7 * ref[0])
+    assert beam.static_deflection([0.0], P=2.0)[0] == pytest.approx(2 * ref[0], rel=1e-9)
 
 
 @pytest.mark.reference(
@@ -226,10 +257,36 @@ def test_moving_response_from_vehicle_analysis():
     beam = BeamOnFoundation(**BEAM, c=1e5)
     x = np.array([-1.5, 0.0, 2.5])
     mr = moving_response(beam, res, x)
-    # under the front axle (x = 2.5) the mean is dominated by the two front wheels
-    H0 = follow_up_frf(beam, x - 2.5, [0.0], 20.0)[0].real
-    assert mr.mean[2] > 0.9 * 2 * car.static_loads["FL"] * H0[1]
+    # a beam is one wheel path: the left track's wheels FL (x = 2.5) and RL (x = -1.5)
+    # load it, not all four (which doubled the mean)
+    mean = sum(car.static_loads[w] * follow_up_frf(beam, x - xw, [0.0], 20.0)[0].real
+               for w, xw in (("FL", 2.5), ("RL", -1.5)))
+    np.testing.assert_allclose(mr.mean, mean, rtol=1e-10)
     assert np.all(mr.std > 0) and np.all(mr.std < mr.mean)
+    right = moving_response(beam, res, x, wheels=["FR", "RR"])       # the symmetric track
+    np.testing.assert_allclose(right.mean, mr.mean, rtol=1e-10)
+    np.testing.assert_allclose(right.std, mr.std, rtol=1e-6)
+    both = moving_response(beam, res, x, wheels=["FL", "FR", "RL", "RR"])
+    np.testing.assert_allclose(both.mean, 2 * mr.mean, rtol=1e-10)
+
+
+@pytest.mark.parametrize(("y", "track"), [(0.0, ["FL", "RL"]), (0.9, ["FL", "RL"]),
+                                          (-0.2, ["FR", "RR"]), (-5.0, ["FR", "RR"])])
+def test_track_wheels_is_the_nearest_track(y, track):
+    assert rv.pavement.track_wheels(rv.vehicles.full_car(), y) == track
+
+
+def test_wheel_choice_errors():
+    res = rv.analyze(rv.vehicles.full_car(), rv.road.ISO8608("C", n_min=0.011, n_max=2.83),
+                     20.0)
+    beam = BeamOnFoundation(**BEAM, c=1e5)
+    with pytest.raises(ValueError, match=r"wheels: unknown \['XX'\]"):
+        moving_response(beam, res, [0.0], wheels=["XX"])
+    with pytest.raises(ValueError, match="wheels: name at least one wheel"):
+        moving_response(beam, res, [0.0], wheels=[])
+    with pytest.raises(ValueError, match="wheels: selects the wheels of an Analysis"):
+        moving_response(beam, res.contact_force_spectrum(), [0.0], speed=20.0,
+                        static_loads=[1.0] * 4, offsets=[0.0] * 4, wheels=["FL"])
 
 
 def test_grid_warning_and_bad_parameters():

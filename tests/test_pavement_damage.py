@@ -211,6 +211,11 @@ def test_wheel_selection_and_bad_input(roughness_speed_table):
                        wheels=["FL", "RL"])
     assert left.wheels == ("FL", "RL")
     assert left.per_vehicle == pytest.approx(left.per_wheel.sum(), rel=1e-14)
+    # the default on a beam is one track (all four wheels on one beam made the damage per
+    # vehicle 12.5 times larger)
+    default = pass_damage(beam, res, "asphalt_institute_fatigue", modulus=3e9)
+    assert default.wheels == ("FL", "RL")
+    assert default.per_vehicle == pytest.approx(left.per_vehicle, rel=1e-12)
     with pytest.raises(ValueError, match="wheels: unknown"):
         pass_damage(beam, res, "shell_rutting", wheels=["XX"])
     with pytest.raises(ValueError, match="static_loads, offsets, speed: required"):

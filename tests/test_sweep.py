@@ -369,6 +369,44 @@ def test_default_road_grid_needs_a_model():
         rv.default_road_grid([], ROAD_B, 10.0)
 
 
+# ---------------------------------------------------------------- invalid and unstable designs
+
+@pytest.mark.parametrize(("parameters", "match"), [
+    ({"ks": [1e6, -1e4, 2e6, 3e6]}, "design {'ks': -10000.0}: stroke.W.k: must be >= 0"),
+    ({"cs": [1e4, -5e4, 2e4, 3e4]}, "design {'cs': -50000.0}: stroke.W.c: must be >= 0"),
+    ({"cs": [1e4, float("nan"), 2e4]}, "parameters: 'cs' must be finite, got nan"),
+])
+def test_designs_the_batched_path_never_builds_meet_the_factory_checks(parameters, match):
+    """A bad design between the first and the last (which the plan builds) used to get
+    finite indices: body acceleration 0.77 m/s² for ks = -1e4 N/m."""
+    with pytest.raises(ValueError, match=match):
+        sweep("quarter_car", parameters, ROAD, 20.0, indices=["body_accel_rms"],
+              progress=False, method="batched")
+
+
+def sdof(c=800.0, k=160e3, m=400.0):
+    """A body on its tire whose damping may be negative (no check): unstable for c < 0."""
+    tire = rv.vehicle.Wheel("W", 0.0, 0.0, k, 0.0, "body", m * 9.80665)
+    return rv.vehicle.VehicleModel.from_matrices([[m]], [[c]], [[k]], [[k]], [[0.0]],
+                                                 wheels=[tire], dofs=["body.z"])
+
+
+@pytest.mark.parametrize("method", ["batched", "reference"])
+def test_unstable_designs_are_nan_with_the_reason(method):
+    with pytest.warns(rv.warnings.NumericalStabilityWarning,
+                      match="1 of 4 designs have no stationary response"):
+        res = sweep(sdof, {"c": [800.0, -800.0, 400.0, 1600.0]}, ROAD, 20.0,
+                    indices=["dlc.W"], progress=False, method=method)
+    values = res.column("dlc.W")
+    assert np.isnan(values[1]) and np.all(np.isfinite(values[[0, 2, 3]]))
+    direct = rv.ride_indices(sdof(400.0), ROAD, 20.0, f=res.f).dlc["W"]
+    assert values[2] == pytest.approx(direct, rel=1e-9)
+    (failure,) = res.meta["failures"]
+    assert failure["design"] == {"c": -800.0, "speed": 20.0}
+    assert failure["reason"].startswith("vehicle: model 'custom' is unstable: the eigenvalue "
+                                        "1+19.97i 1/s has a positive real part")
+
+
 # ---------------------------------------------------------------- design lists
 
 def test_design_list_equals_the_grid_on_the_same_points():

@@ -57,7 +57,7 @@ import numpy as np
 from .._validate import check_finite_array, check_positive
 from ..gaussian import gaussian_abs_moment, gaussian_positive_moment
 from ..spectra import Spectrum
-from .moving import moving_response
+from .moving import loading_wheels, moving_response
 
 __all__ = ["ASPHALT_INSTITUTE_FATIGUE", "ASPHALT_INSTITUTE_RUTTING", "SHELL_FATIGUE",
            "SHELL_RUTTING", "FatigueCrackingLaw", "PassDamage", "RuttingLaw", "damage_law",
@@ -435,8 +435,9 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     modulus : float, optional
         Asphalt modulus ``|E*|`` [Pa] for fatigue laws.
     wheels : sequence of str, optional
-        Wheels of an Analysis that load this pavement line (default all; on a beam choose
-        one wheel track, e.g. ``["FL", "RL"]``).
+        Wheels of an Analysis that load this pavement line. Default: on a beam (one wheel
+        path) the left track (:func:`~randvib.pavement.moving.track_wheels`, e.g.
+        ``["FL", "RL"]``), on a plate all.
     quantity : str
         Model quantity giving the critical strain (``"strain"``; plate ``"strain_x"``).
 
@@ -455,7 +456,8 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     True
     """
     law = damage_law(law) if isinstance(law, str) else law
-    spec, P0, pos, names, v = _wheel_loads(source, wheels, static_loads, offsets, speed)
+    spec, P0, pos, names, v = _wheel_loads(model, source, wheels, static_loads, offsets,
+                                           speed)
     mean = np.empty(len(names))
     std = np.empty(len(names))
     xs = pos[:, 0]
@@ -475,7 +477,7 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     return PassDamage(law.name, tuple(names), xs, mean, std, per, static, dlc, law.exponent)
 
 
-def _wheel_loads(source, wheels, static_loads, offsets, speed):
+def _wheel_loads(model, source, wheels, static_loads, offsets, speed):
     """(force Spectrum, P0 (N,), positions (N, 2), names, speed) of the loading wheels."""
     if isinstance(source, Spectrum):
         if static_loads is None or offsets is None or speed is None:
@@ -487,10 +489,7 @@ def _wheel_loads(source, wheels, static_loads, offsets, speed):
     vehicle = getattr(source, "vehicle", None)
     if vehicle is None or not isinstance(getattr(source, "spectrum", None), Spectrum):
         raise TypeError(f"source: must be an Analysis or a force Spectrum, got {source!r}")
-    names = list(vehicle.wheel_names) if wheels is None else [str(w) for w in wheels]
-    unknown = [w for w in names if w not in vehicle.wheel_names]
-    if unknown:
-        raise ValueError(f"wheels: unknown {unknown}; the vehicle has {list(vehicle.wheel_names)}")
+    names = loading_wheels(vehicle, model, 0.0, wheels)
     spec = source.spectrum.select([f"tire.{w}.force" for w in names])
     by_name = dict(zip(vehicle.wheel_names, vehicle.wheels, strict=True))
     P0 = np.array([vehicle.static_loads[w] for w in names])

@@ -174,8 +174,12 @@ class BeamOnFoundation:
         return {"deflection": "m/N", "moment": "N m/N", "strain": "1/N"}[quantity]
 
     def static_deflection(self, x, P: float = 1.0) -> np.ndarray:
-        """Hetényi's [hetenyi1946] static solution [m] (Winkler, no shear layer):
-        ``(P beta / 2k) e^{-beta|x|}(cos beta|x| + sin beta|x|)``.
+        """The static deflection [m] under a point load ``P``: Hetényi's [hetenyi1946]
+        ``(P beta / 2k) e^{-beta|x|}(cos beta|x| + sin beta|x|)`` on a Winkler foundation;
+        with a shear layer ``G`` (Pasternak), the inverse Fourier transform of
+        ``P / (EI kappa⁴ + G kappa² + k)`` by partial fractions,
+        ``P (e^{-a|x|}/a - e^{-b|x|}/b) / (2 EI (b² - a²))`` with ``a², b²`` the roots of
+        ``EI s² - G s + k`` (complex conjugates when ``G² < 4 EI k``; Re a, Re b > 0).
 
         Parameters
         ----------
@@ -194,10 +198,23 @@ class BeamOnFoundation:
         >>> beam = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, fibre=0.1)
         >>> bool(np.isclose(beam.static_deflection([0.0])[0], beam.beta / (2 * 5e7)))
         True
+        >>> sheared = BeamOnFoundation(EI=2e7, m=500.0, k=5e7, c=1e5, shear=5e7)
+        >>> round(float(sheared.static_deflection([0.0])[0]) * 1e9, 4)     # nm per N
+        6.6447
         """
-        b = self.beta
         ax = np.abs(np.asarray(x, dtype=float))
-        return P * b / (2 * self.k) * np.exp(-b * ax) * (np.cos(b * ax) + np.sin(b * ax))
+        EI, G, k = self.EI, self.shear, self.k
+        if G == 0:
+            b = self.beta
+            return P * b / (2 * k) * np.exp(-b * ax) * (np.cos(b * ax) + np.sin(b * ax))
+        root = np.sqrt(complex(G * G - 4.0 * EI * k))
+        s1, s2 = (G - root) / (2.0 * EI), (G + root) / (2.0 * EI)
+        a, b = np.sqrt(s1), np.sqrt(s2)
+        if abs(s2 - s1) <= 1e-7 * abs(s1):        # a double root: the limit a -> b
+            w = (1.0 + a * ax) * np.exp(-a * ax) / (4.0 * EI * a ** 3)
+        else:
+            w = (np.exp(-a * ax) / a - np.exp(-b * ax) / b) / (2.0 * EI * (s2 - s1))
+        return P * w.real
 
     def length_scale(self) -> float:
         """Characteristic length 1/beta [m] (used to choose wavenumber grids).

@@ -23,6 +23,7 @@ With several wheels at offsets ``x_j`` (and ``y_j``), ``H_j(xi) = H(xi - x_j)`` 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -37,7 +38,8 @@ from .layered import LayeredPavement
 from .layered import follow_up as _layered
 from .models import BeamOnFoundation, PlateOnFoundation
 
-__all__ = ["MovingResponse", "follow_up_frf", "moving_response", "wavenumber_grid"]
+__all__ = ["MovingResponse", "follow_up_frf", "loading_wheels", "moving_response", "track_wheels",
+           "wavenumber_grid"]
 
 _TWO_PI = 2.0 * np.pi
 
@@ -364,10 +366,59 @@ class MovingResponse:
         return Spectrum(self.f, data, labels, units=self.unit, check=False)
 
 
+def loading_wheels(vehicle, model, y: float = 0.0,
+                   wheels: Sequence[str] | None = None) -> list[str]:
+    """The wheels of ``vehicle`` that load ``model``: ``wheels`` (checked), else on a beam
+    the track nearest to ``y`` (:func:`track_wheels`), else all."""
+    if wheels is not None:
+        names = [str(w) for w in wheels]
+        unknown = [w for w in names if w not in vehicle.wheel_names]
+        if unknown or not names:
+            raise ValueError(f"wheels: unknown {unknown}; the vehicle has "
+                             f"{list(vehicle.wheel_names)}" if unknown else
+                             "wheels: name at least one wheel")
+        return names
+    return track_wheels(vehicle, y) if model.dims == 1 else list(vehicle.wheel_names)
+
+
+def track_wheels(vehicle, y: float = 0.0) -> list[str]:
+    """The wheels of ``vehicle`` on the wheel track nearest to the lateral position ``y``
+    [m]: the wheels that load a beam (a 1-D pavement model is one wheel path).
+
+    Wheels within 1 mm of the nearest wheel's lateral position form the track; between two
+    tracks equally near (``y = 0`` on a symmetric vehicle) the left one (larger ``y``).
+
+    Parameters
+    ----------
+    vehicle : VehicleModel
+    y : float, default 0.0
+        Lateral position [m] (left +).
+
+    Returns
+    -------
+    list of str
+        Wheel names, in the vehicle's order.
+
+    Examples
+    --------
+    >>> import randvib as rv
+    >>> track_wheels(rv.vehicles.full_car()), track_wheels(rv.vehicles.full_car(), -0.5)
+    (['FL', 'RL'], ['FR', 'RR'])
+    >>> track_wheels(rv.vehicles.quarter_car())
+    ['W']
+    """
+    lateral = np.array([w.y for w in vehicle.wheels], dtype=float)
+    distance = np.abs(lateral - float(y))
+    near = distance <= distance.min() + 1e-3
+    side = lateral[near].max()                  # (ties: the left track)
+    return [w.name for w, ly in zip(vehicle.wheels, lateral, strict=True)
+            if abs(ly - side) <= 1e-3]
+
+
 def moving_response(model, source, x, *, speed: float | None = None, y: float = 0.0,
                     quantity: str = "deflection", static_loads=None, offsets=None,
                     f=None, n_kappa: int | None = None, check: bool = True,
-                    layer=None) -> MovingResponse:
+                    layer=None, wheels: Sequence[str] | None = None) -> MovingResponse:
     """Mean, standard deviation and PSD of a pavement quantity under moving random wheel loads.
 
     Parameters
@@ -381,7 +432,12 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
     x : array_like
         Observation points [m] in the follow-up frame (vehicle reference at 0, forward +).
     y : float
-        Lateral position of the observation line [m] (plate).
+        Lateral position of the observation line [m] (left +): on a plate or a layered
+        pavement, where the response is observed; a beam is the wheel path nearest to it.
+    wheels : sequence of str, optional
+        The wheels of an Analysis that load the pavement. Default: on a beam (one wheel
+        path) the wheels of the track nearest to ``y`` (:func:`track_wheels`: the left
+        track of a symmetric vehicle at ``y = 0``), on a plate or a layered pavement all.
     quantity : str
         See :func:`follow_up_frf`.
     layer : int or str, optional
@@ -407,13 +463,21 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
     """
     x = check_finite_array("x", np.atleast_1d(x), ndim=1)
     if hasattr(source, "contact_force_spectrum"):       # an Analysis (of randvib.analyze)
+        vehicle = source.vehicle
+        names = loading_wheels(vehicle, model, y, wheels)
         spec = source.contact_force_spectrum()
-        P0 = np.array([source.vehicle.static_loads[w] for w in source.vehicle.wheel_names])
-        pos = np.array([(w.x, w.y) for w in source.vehicle.wheels])
+        if len(names) < len(vehicle.wheels):
+            spec = spec.select([f"tire.{w}.force" for w in names])
+        by_name = {w.name: w for w in vehicle.wheels}
+        P0 = np.array([vehicle.static_loads[w] for w in names])
+        pos = np.array([(by_name[w].x, by_name[w].y) for w in names], dtype=float)
         v = source.speed if speed is None else check_speed(speed)
     elif isinstance(source, Spectrum):
         if static_loads is None or offsets is None or speed is None:
             raise ValueError("static_loads, offsets, speed: required with a force Spectrum")
+        if wheels is not None:
+            raise ValueError("wheels: selects the wheels of an Analysis; a force Spectrum's "
+                             "forces all load the pavement (select them from the Spectrum)")
         spec = source
         P0 = check_finite_array("static_loads", np.atleast_1d(static_loads), ndim=1)
         pos = np.asarray(offsets, dtype=float)

@@ -449,7 +449,7 @@ def _crosscheck(spec: Spec, ref: Case) -> list[dict]:
 
 
 def _pavement(spec: Spec, ref: Case) -> dict:
-    from ..pavement import BeamOnFoundation, moving_response
+    from ..pavement import BeamOnFoundation, moving_response, track_wheels
 
     if spec.pavement["type"] == "layered":
         from .layered import layered_section
@@ -475,7 +475,8 @@ def _pavement(spec: Spec, ref: Case) -> dict:
     checks = sorted({f"{w.category.__name__}: {w.message}" for w in caught})
     for w in caught:                                 # (and in the report's warning list)
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return {"kind": "beam", "model": repr(beam), "road": ref.road, "speed": ref.speed,
+    return {"kind": "beam", "model": repr(beam), "wheels": track_wheels(spec.vehicle),
+            "road": ref.road, "speed": ref.speed,
             "critical_speed": beam.critical_speed, "x": x.tolist(), "mean": mr.mean.tolist(),
             "std": mr.std.tolist(), "max_mean": float(mr.mean.max()),
             "max_std": float(mr.std.max()) if finite else None, "checks": checks,

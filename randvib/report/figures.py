@@ -224,7 +224,8 @@ def _pavement_figure(report) -> ReportFigure:
     fig, (ax,) = _figure(7.5, 3.6)
     rp.pavement_plot(p["x"], p["mean"], p["std"], ax=ax)
     return ReportFigure("pavement", "Pavement response in the moving frame",
-                        f"Beam deflection under the vehicle on {p['road']} at "
+                        f"Beam deflection along the wheel path of "
+                        f"{', '.join(p.get('wheels', ['the vehicle']))} on {p['road']} at "
                         f"{3.6 * p['speed']:.4g} km/h: mean (static loads) and mean ± 2σ.",
                         fig)
 

@@ -11,7 +11,7 @@ from .library import (
     tandem_truck,
     walking_beam,
 )
-from .model import Modes, VehicleModel, Wheel
+from .model import Modes, UnstableVehicle, VehicleModel, Wheel
 
 __all__ = [
     "FRF",
@@ -20,6 +20,7 @@ __all__ = [
     "Assembly",
     "Modes",
     "RigidBody",
+    "UnstableVehicle",
     "VehicleModel",
     "Wheel",
     "check_grid_resolution",

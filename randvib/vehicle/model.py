@@ -17,7 +17,28 @@ from .._validate import check_finite_array, check_positive_definite, check_squar
 from .modes import Modes
 from .outputs import OutputMap, Outputs, frozen_complex, frozen_copy
 
-__all__ = ["Modes", "OutputMap", "Outputs", "VehicleModel", "Wheel"]
+__all__ = ["Modes", "OutputMap", "Outputs", "UnstableVehicle", "VehicleModel", "Wheel",
+           "unstable_reason"]
+
+
+class UnstableVehicle(ValueError):
+    """A vehicle model with an eigenvalue of positive real part: no stationary response to
+    a stationary road exists (a sweep reports such a design as NaN, with the reason)."""
+
+
+def unstable_reason(eigenvalue: complex) -> str:
+    """Why a model with ``eigenvalue`` [1/s] (positive real part) has no stationary
+    response, as the end of an error message.
+
+    Examples
+    --------
+    >>> unstable_reason(1.0 + 19.97j)[:40]
+    'unstable: the eigenvalue 1+19.97i 1/s ha'
+    """
+    value = f"{eigenvalue.real:.4g}{eigenvalue.imag:+.4g}i" if abs(eigenvalue.imag) > 0 \
+        else f"{eigenvalue.real:.4g}"
+    return (f"unstable: the eigenvalue {value} 1/s has a positive real part (negative "
+            "damping in C, or K not positive semi-definite); no stationary response exists")
 
 
 @dataclass(frozen=True)
@@ -441,19 +462,12 @@ class VehicleModel:
         """
         maps = self.real_modal_form(outputs)
         if maps is not None:
-            c0, c1 = maps.c0[0], maps.c1[0]
-            root = np.sqrt((c1 * c1 - 4.0 * c0).astype(complex))
-            lam = np.concatenate([0.5 * (-c1 + root), 0.5 * (-c1 - root)])
+            lam = maps.eigenvalues()[0]
         else:
             lam = np.linalg.eigvals(self.state_matrix())
         worst = lam[np.argmax(lam.real)]
         if worst.real > 1e-9 * float(np.abs(lam).max()):
-            value = f"{worst.real:.4g}{worst.imag:+.4g}i" if abs(worst.imag) > 0 else \
-                f"{worst.real:.4g}"
-            raise ValueError(f"vehicle: model {self.name!r} is unstable: the eigenvalue "
-                             f"{value} 1/s has a positive real part (negative damping in C, "
-                             "or K not positive semi-definite); no stationary response "
-                             "exists")
+            raise UnstableVehicle(f"vehicle: model {self.name!r} is {unstable_reason(worst)}")
 
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every 2x2 block of the real modal form

@@ -77,6 +77,33 @@ class RealModalMaps:
         """
         return RealModalMaps(self.Q, self.c0, self.c1, np.ascontiguousarray(self.G[:, outputs]))
 
+    def eigenvalues(self) -> np.ndarray:
+        """The eigenvalues of every design (B, 2n) [1/s]: the roots of its blocks
+        ``s² + c1 s + c0``."""
+        root = np.sqrt((self.c1 * self.c1 - 4.0 * self.c0).astype(complex))
+        return np.concatenate([0.5 * (-self.c1 + root), 0.5 * (-self.c1 - root)], axis=-1)
+
+    def unstable(self) -> tuple[np.ndarray, np.ndarray]:
+        """Which designs are unstable (B,) of bool, and each design's eigenvalue with the
+        largest real part (B,) [1/s].
+
+        Unstable: ``Re(lambda) > 1e-9 max|lambda|`` (an undamped or rigid-body mode, real
+        part zero to round-off, is not).
+
+        Examples
+        --------
+        Blocks ``s² + c1 s + 4``: damped, undamped, negatively damped.
+
+        >>> maps = RealModalMaps(np.zeros((3, 2, 0)), np.full((3, 1), 4.0),
+        ...                      np.array([[0.4], [0.0], [-0.4]]), np.zeros((3, 0, 2)))
+        >>> bad, worst = maps.unstable()
+        >>> bad.tolist(), worst.real.round(2).tolist()
+        ([False, False, True], [-0.2, 0.0, 0.2])
+        """
+        lam = self.eigenvalues()
+        worst = lam[np.arange(lam.shape[0]), np.argmax(lam.real, axis=-1)]
+        return worst.real > 1e-9 * np.abs(lam).max(axis=-1, initial=0.0), worst
+
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every block, each (B, n): for a
         complex pair ``sqrt(c0) / 2 pi`` and ``c1 / (2 sqrt(c0))``; a block of two real
