@@ -105,6 +105,25 @@ def test_bad_input_is_one_line_exit_2(args, match, tmp_path, profile_file, capsy
     assert re.search(match, err)
 
 
+def test_units_missing_from_a_csv_are_given_on_the_command_line(profile_file, tmp_path,
+                                                                 capsys):
+    """The reader's advice names the CLI option (it used to give only the Python keyword),
+    and ``--distance-units`` gives the same numbers as a header that states the unit."""
+    text = profile_file.read_text().splitlines()
+    bare = tmp_path / "bare.csv"
+    bare.write_text("\n".join(["distance,left [mm],right [mm]", *text[1:]]) + "\n")
+    assert exit_code(["profile", str(bare), "--json"]) == 2
+    assert "(randvib profile: --distance-units m)" in capsys.readouterr().err
+    assert main(["profile", str(bare), "--distance-units", "m", "--json"]) == 0
+    given = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert main(["profile", str(profile_file), "--json"]) == 0
+    stated = json.loads(capsys.readouterr().out.splitlines()[-1])
+    assert given["iri"] == stated["iri"]
+    assert exit_code(["profile", str(profile_file.with_suffix(".erd")), "--distance-units",
+                      "m"]) == 2
+    assert "--distance-units: an ERD file states its distance unit" in capsys.readouterr().err
+
+
 def test_profile_page_renders_in_a_real_browser(report_dir, tmp_path):
     page = report_dir / "profile.html"
     img = screenshot(page, tmp_path / "page.png", tmp_path / "p1", size="1200,2600")

@@ -9,7 +9,7 @@ from scipy.special import gamma
 
 import randvib as rv
 from randvib import Spectrum
-from randvib.pavement import BeamOnFoundation, damage_law, pass_damage
+from randvib.pavement import BeamOnFoundation, damage_law, moving_response, pass_damage
 from randvib.pavement.damage import (
     ASPHALT_INSTITUTE_FATIGUE,
     SHELL_RUTTING,
@@ -222,3 +222,38 @@ def test_wheel_selection_and_bad_input(roughness_speed_table):
         pass_damage(beam, res.contact_force_spectrum(), "shell_rutting")
     with pytest.raises(TypeError, match="source: must be an Analysis or a force Spectrum"):
         pass_damage(beam, 3.0, "shell_rutting")
+
+
+@pytest.fixture(scope="module")
+def layered_case():
+    from randvib.pavement.layered import presets
+    from randvib.report.layered import layered_frequencies
+
+    car, road = rv.vehicles.quarter_car(), rv.road.ISO8608("C", n_min=0.011, n_max=2.83)
+    res = rv.analyze(car, road, 20.0, layered_frequencies(car, road, 20.0))
+    return presets.three_layer_asphalt(), res
+
+
+@pytest.mark.parametrize(("law", "quantity", "layer", "sense"), [
+    ("asphalt_institute_fatigue", "strain_x", "AC", 1.0),
+    ("asphalt_institute_rutting", "strain_z", "subgrade", -1.0),
+])
+def test_layered_pass_damage_takes_the_law_s_strain_and_sense(layered_case, law, quantity,
+                                                                layer, sense):
+    """It used to fail ("layer: give the layer"; ``layer=`` was not accepted). The damage
+    is the law applied to the moving response under the wheel, the subgrade's vertical
+    strain (tension +) turned compression-positive for rutting: fed as is, the rutting
+    damage was 2.4e-14 instead of about 5e-7."""
+    pav, res = layered_case
+    kw = {"modulus": 3e9} if "fatigue" in law else {}
+    r = pass_damage(pav, res, law, **kw)
+    mr = moving_response(pav, res, [0.0], quantity=quantity, layer=layer)
+    assert r.mean_strain[0] == pytest.approx(sense * mr.mean[0], rel=1e-12)
+    assert r.std_strain[0] == pytest.approx(mr.std[0], rel=1e-12)
+    expected = expected_damage_per_pass(sense * mr.mean, mr.std, damage_law(law), **kw)
+    assert r.per_vehicle == pytest.approx(float(expected[0]), rel=1e-12)
+    wrong_sense = expected_damage_per_pass(-sense * mr.mean, mr.std, damage_law(law), **kw)
+    assert r.mean_strain[0] > 0 and r.per_vehicle > 1e3 * float(wrong_sense[0])
+    with pytest.raises(ValueError, match="layer: only a LayeredPavement has layers"):
+        pass_damage(BeamOnFoundation(EI=EI, m=500.0, k=BETA_K, c=1e5, fibre=FIBRE), res,
+                    law, layer=0, **kw)

@@ -204,5 +204,19 @@ def test_welch_psd_units_and_convention():
     assert est.road().road_class == "B"
 
 
+@pytest.mark.parametrize(("length", "dx"), [(2000.0, 0.05), (1000.0, 0.1)])
+def test_iso_class_estimate_is_unbiased(length, dx):
+    """The mean log of the Welch estimate is biased by psi(nu/2) - ln(nu/2) (chi-square with
+    nu degrees of freedom): over 40 synthesized class C records the fitted Gd0 was 3.8 % and
+    2.7 % low (5.6 and 3.6 standard errors); corrected, within 3 standard errors of the
+    class value."""
+    logs = np.array([np.log(estimate_iso_class(synthesize(ISO8608("C", n_min=0.011,
+                                                                   n_max=2.83),
+                                                          length, dx, rng=seed).heights[0],
+                                                dx).Gd0 / 256e-6) for seed in range(40)])
+    se = logs.std(ddof=1) / np.sqrt(logs.size)
+    assert abs(logs.mean()) < 3 * se, (logs.mean(), se)
+
+
 def test_rv_road_synthesize_public_name():
     assert rv.road.synthesize is synthesize and rv.road.iri is iri

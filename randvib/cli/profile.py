@@ -17,8 +17,15 @@ def profile_of(args):
 
     kind = args.format or ("erd" if str(args.file).lower().endswith(".erd") else "csv")
     kw = {"units": args.units} if args.units else {}
+    if args.distance_units and kind == "erd":
+        raise ValueError("--distance-units: an ERD file states its distance unit in its "
+                         "header (XUNITS); the option is for CSV files")
     try:
-        return read_erd(args.file, **kw) if kind == "erd" else read_profile_csv(args.file, **kw)
+        if kind == "erd":
+            return read_erd(args.file, **kw)
+        if args.distance_units:
+            kw["distance_units"] = args.distance_units
+        return read_profile_csv(args.file, **kw)
     except OSError as exc:
         raise ValueError(f"FILE: cannot read {args.file} ({exc.strerror or exc})") from None
     except ValueError as exc:

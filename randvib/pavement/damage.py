@@ -57,6 +57,7 @@ import numpy as np
 from .._validate import check_finite_array, check_positive
 from ..gaussian import gaussian_abs_moment, gaussian_positive_moment
 from ..spectra import Spectrum
+from .layered import LayeredPavement
 from .moving import loading_wheels, moving_response
 
 __all__ = ["ASPHALT_INSTITUTE_FATIGUE", "ASPHALT_INSTITUTE_RUTTING", "SHELL_FATIGUE",
@@ -414,9 +415,9 @@ class PassDamage:
 
 def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
                 modulus: float | None = None, wheels: Sequence[str] | None = None,
-                quantity: str = "strain", speed: float | None = None,
+                quantity: str | None = None, speed: float | None = None,
                 static_loads=None, offsets=None, n_kappa: int | None = None,
-                check: bool = True) -> PassDamage:
+                check: bool = True, layer: int | str | None = None) -> PassDamage:
     """Expected pavement damage per wheel pass and per vehicle under random wheel loads.
 
     The critical strain under wheel ``j`` is taken in the follow-up frame at the wheel
@@ -425,7 +426,7 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
 
     Parameters
     ----------
-    model : BeamOnFoundation or PlateOnFoundation
+    model : BeamOnFoundation, PlateOnFoundation or LayeredPavement
         With ``fibre`` (beam) or ``h`` (plate) for strains: the bottom fibre of the asphalt.
     source : Analysis or Spectrum
         A vehicle analysis, or a contact-force Spectrum [N²/Hz] with ``static_loads`` [N],
@@ -438,8 +439,16 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
         Wheels of an Analysis that load this pavement line. Default: on a beam (one wheel
         path) the left track (:func:`~randvib.pavement.moving.track_wheels`, e.g.
         ``["FL", "RL"]``), on a plate all.
-    quantity : str
-        Model quantity giving the critical strain (``"strain"``; plate ``"strain_x"``).
+    quantity : str, optional
+        Model quantity giving the critical strain. Default: ``"strain"`` on a beam,
+        ``"strain_x"`` on a plate; on a LayeredPavement ``"strain_x"`` for a fatigue law and
+        ``"strain_z"`` for a rutting law.
+    layer : int or str, optional
+        LayeredPavement only: the layer of the critical strain (the bottom of it for
+        ``strain_x``/``strain_y``, the top for ``strain_z``). Default: the first layer (the
+        asphalt) for a fatigue law, the last (the subgrade) for a rutting law. Its strains
+        are tension-positive; a rutting law's damaging sense is compression, so their sign
+        is turned for it (the ``mean`` of the result is then compression-positive).
 
     Returns
     -------
@@ -456,6 +465,17 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     True
     """
     law = damage_law(law) if isinstance(law, str) else law
+    rutting = isinstance(law, RuttingLaw)
+    layered = isinstance(model, LayeredPavement)
+    if quantity is None:
+        quantity = ("strain_z" if rutting else "strain_x") if layered else \
+            ("strain" if model.dims == 1 else "strain_x")
+    sense = 1.0
+    if layered:
+        layer = (len(model.layers) - 1 if rutting else 0) if layer is None else layer
+        sense = -1.0 if rutting else 1.0          # (tension + -> compression + for rutting)
+    elif layer is not None:
+        raise ValueError(f"layer: only a LayeredPavement has layers, got {layer!r}")
     spec, P0, pos, names, v = _wheel_loads(model, source, wheels, static_loads, offsets,
                                            speed)
     mean = np.empty(len(names))
@@ -468,8 +488,9 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     else:
         for j, (xj, yj) in enumerate(pos):
             r = moving_response(model, spec, [xj], speed=v, y=yj, quantity=quantity,
-                                static_loads=P0, offsets=pos, n_kappa=n_kappa, check=check)
-            mean[j], std[j] = r.mean[0], r.std[0]
+                                static_loads=P0, offsets=pos, n_kappa=n_kappa, check=check,
+                                layer=layer)
+            mean[j], std[j] = sense * r.mean[0], r.std[0]
     var_P = np.array(list(spec.variances(spec.labels, warn=False).values()))
     dlc = np.sqrt(var_P) / P0
     per = expected_damage_per_pass(mean, std, law, modulus=modulus)

@@ -172,11 +172,13 @@ def read_profile_csv(path, *, units: str | Sequence[str] | None = None,
                                         strict=True)]
     if x_unit is None:
         raise ValueError(f"{path}, column 1 ({names[0]!r}): distance units not stated; write "
-                         "e.g. 'distance [m]' in the header or pass distance_units='m'")
+                         "e.g. 'distance [m]' in the header, or pass distance_units='m' (randvib "
+                         "profile: --distance-units m)")
     for j, u in enumerate(h_units):
         if u is None:
             raise ValueError(f"{path}, column {j + 2} ({names[j + 1]!r}): elevation units not "
-                             "stated; write e.g. 'left [mm]' in the header or pass units='mm'")
+                             "stated; write e.g. 'left [mm]' in the header, or pass units='mm' "
+                             "(randvib profile: --units mm)")
     x = data[:, 0] * _unit_factor(x_unit, f"{path}, column 1")
     if x.size < 2:
         raise ValueError(f"{path}: a profile needs at least two samples, got {x.size}")
@@ -327,7 +329,8 @@ def read_erd(path, *, units: str | Sequence[str] | None = None,
                                         strict=True)]
     for c, uc in zip(chans, u, strict=True):
         if not uc:
-            raise ValueError(f"{path}: channel {c + 1} has no unit (UNITSNAM); pass units='mm'")
+            raise ValueError(f"{path}: channel {c + 1} has no unit (UNITSNAM); pass "
+                             "units='mm' (randvib profile: --units mm)")
     xf = _unit_factor(keys.get("XUNITS", "m").split()[0] if keys.get("XUNITS") else "m",
                       f"{path}, XUNITS")
     x0 = _number(keys["XSTART"].split()[0], path, 0, 1) if keys.get("XSTART") else 0.0

@@ -453,7 +453,10 @@ def estimate_iso_class(heights, dx: float, *, n_band=(0.011, 2.83),
     Fits ``Gd(n) = Gd0 (n/0.1)^-2`` to the Welch PSD over ``n_band`` [cycles/m] (ISO 8608's
     0.011–2.83 cycles/m by default, restricted to what the record resolves) by least squares
     in log–log with the slope fixed at -2, i.e. ``log Gd0 = mean(log Gd(n) + 2 log(n/0.1))``
-    over log-spaced frequency bins. Returns the value and the class.
+    over log-spaced frequency bins. A Welch estimate with ``nu`` equivalent degrees of freedom
+    is ``Gd chi²_nu / nu``, whose log is biased by ``psi(nu/2) - ln(nu/2)`` (about ``-1/nu``):
+    that bias is removed (:func:`~randvib.road.welch_dof`; it made the estimate 3–4 % low
+    for 1–2 km records). Returns the value and the class.
 
     Parameters
     ----------
@@ -483,7 +486,7 @@ def estimate_iso_class(heights, dx: float, *, n_band=(0.011, 2.83),
     ...                           rng=1)
     >>> est = estimate_iso_class(prof.heights[0], prof.dx)
     >>> est.road_class, round(est.Gd0 * 1e6)                 # class C mean: 256e-6 m³
-    ('C', 224)
+    ('C', 230)
     """
     h = check_finite_array("heights", heights, ndim=1)
     spec = welch_psd(h, dx, nperseg=nperseg)
@@ -497,5 +500,11 @@ def estimate_iso_class(heights, dx: float, *, n_band=(0.011, 2.83),
         sel = (n >= a) & (n < b) & (g > 0)
         if np.any(sel):
             vals.append(np.mean(np.log(g[sel] * (n[sel] / 0.1) ** 2)))
-    Gd0 = float(np.exp(np.mean(vals)))
+    from scipy.special import digamma
+
+    from .measured import welch_dof
+
+    nu = welch_dof(h.size, round(float(1.0 / (dx * n[1]))))
+    bias = float(digamma(nu / 2.0) - np.log(nu / 2.0))          # E[ln(chi²_nu / nu)]
+    Gd0 = float(np.exp(np.mean(vals) - bias))
     return ISOClassEstimate(Gd0, iso_class(Gd0), (float(lo), float(hi)))
