@@ -382,3 +382,24 @@ def test_sharp_joints_warn_about_truncated_lines_instead_of_failing():
     with pytest.warns(rv.warnings.VarianceTruncationWarning, match="top 10 % of lines"):
         ri = rv.ride_indices(rv.vehicles.quarter_car(), road, 20.0, joints=joints)
     assert np.isfinite(ri.dlc["W"]) and ri.dlc["W"] > 0
+
+
+def test_plate_moment_under_a_point_load_is_refused_not_a_grid_number():
+    """Infinite in theory (ln(1/r)): the value at r = 0 used to grow by (1 + nu) ln 2 /
+    (4 pi) per doubling of kappa_max (0.284, 0.348, 0.411, 0.475 N m/m/N)."""
+    plate = PlateOnFoundation(D=5e7, m=500.0, k=5e7, c=1e5, h=0.25)
+    for quantity in ("moment_x", "moment_y", "strain_x", "strain_y"):
+        with pytest.raises(ValueError, match=f"x, y: {quantity} at 1 point.* infinite under "
+                                             "the load"):
+            follow_up_frf(plate, [0.0, 1.0], [0.0], 0.0, quantity=quantity)
+    # 4 / kappa_max = 0.1 m at the default kappa_max of about 40 / length_scale
+    with pytest.raises(ValueError, match="within 0.1 m of a point load"):
+        follow_up_frf(plate, [0.06], [0.0], 0.0, y=0.06, quantity="moment_x")
+    follow_up_frf(plate, [0.09], [0.0], 0.0, y=0.06, quantity="moment_x", check=False)
+    assert np.all(np.isfinite(follow_up_frf(plate, [0.0], [0.0], 0.0)))   # deflection: finite
+    car = rv.vehicles.quarter_car()
+    res = rv.analyze(car, rv.road.ISO8608("C", n_min=0.011, n_max=2.83), 20.0,
+                     np.geomspace(0.3, 60, 300), check_grid=False)
+    with pytest.raises(ValueError, match="model: the strain under a point wheel load on a "
+                                         "PlateOnFoundation is infinite"):
+        rv.pavement.pass_damage(plate, res, "asphalt_institute_fatigue", modulus=3e9)

@@ -58,6 +58,7 @@ from .._validate import check_finite_array, check_positive
 from ..gaussian import gaussian_abs_moment, gaussian_positive_moment
 from ..spectra import Spectrum
 from .layered import LayeredPavement
+from .models import PlateOnFoundation
 from .moving import loading_wheels, moving_response
 
 __all__ = ["ASPHALT_INSTITUTE_FATIGUE", "ASPHALT_INSTITUTE_RUTTING", "SHELL_FATIGUE",
@@ -426,8 +427,9 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
 
     Parameters
     ----------
-    model : BeamOnFoundation, PlateOnFoundation or LayeredPavement
-        With ``fibre`` (beam) or ``h`` (plate) for strains: the bottom fibre of the asphalt.
+    model : BeamOnFoundation or LayeredPavement
+        A beam with ``fibre`` (the bottom fibre of the asphalt). A PlateOnFoundation is
+        refused: its strain under a point wheel load is infinite in theory.
     source : Analysis or Spectrum
         A vehicle analysis, or a contact-force Spectrum [N²/Hz] with ``static_loads`` [N],
         ``offsets`` [m] and ``speed`` [m/s].
@@ -440,9 +442,9 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
         path) the left track (:func:`~randvib.pavement.moving.track_wheels`, e.g.
         ``["FL", "RL"]``), on a plate all.
     quantity : str, optional
-        Model quantity giving the critical strain. Default: ``"strain"`` on a beam,
-        ``"strain_x"`` on a plate; on a LayeredPavement ``"strain_x"`` for a fatigue law and
-        ``"strain_z"`` for a rutting law.
+        Model quantity giving the critical strain. Default: ``"strain"`` on a beam; on a
+        LayeredPavement ``"strain_x"`` for a fatigue law and ``"strain_z"`` for a rutting
+        law.
     layer : int or str, optional
         LayeredPavement only: the layer of the critical strain (the bottom of it for
         ``strain_x``/``strain_y``, the top for ``strain_z``). Default: the first layer (the
@@ -464,12 +466,16 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
     >>> bool(1.0 < r.dynamic_factor < r.fourth_power_factor)   # b = 3.291 < 4
     True
     """
+    if isinstance(model, PlateOnFoundation):
+        raise ValueError("model: the strain under a point wheel load on a PlateOnFoundation "
+                         "is infinite in theory (it grows as ln(1/r) towards the load); use a "
+                         "BeamOnFoundation (finite under a point load) or a LayeredPavement "
+                         "(each wheel load spread over its contact area)")
     law = damage_law(law) if isinstance(law, str) else law
     rutting = isinstance(law, RuttingLaw)
     layered = isinstance(model, LayeredPavement)
     if quantity is None:
-        quantity = ("strain_z" if rutting else "strain_x") if layered else \
-            ("strain" if model.dims == 1 else "strain_x")
+        quantity = ("strain_z" if rutting else "strain_x") if layered else "strain"
     sense = 1.0
     if layered:
         layer = (len(model.layers) - 1 if rutting else 0) if layer is None else layer

@@ -195,6 +195,9 @@ def follow_up_frf(model, x, f, speed: float, *, y: float = 0.0, quantity: str = 
     _near_critical(model, v)
     omega = _TWO_PI * f
     extent = float(np.abs(x).max())
+    if model.dims == 2 and quantity != "deflection":
+        _check_off_the_load(x, float(y), quantity,
+                            float(wavenumber_grid(model, n_kappa, kappa_max, extent)[-1]))
 
     def run(refine: int):
         if model.dims == 1:
@@ -225,6 +228,22 @@ def follow_up_frf(model, x, f, speed: float, *, y: float = 0.0, quantity: str = 
                 "or add damping", GridResolutionWarning)
         H = H2
     return H
+
+
+def _check_off_the_load(x: np.ndarray, y: float, quantity: str, kappa_max: float) -> None:
+    """Refuse a plate's moment or strain at points nearer a point load than ``4 /
+    kappa_max``: infinite in theory at the load (it grows as ``ln(1/r)``), it would be a
+    number set by the grid's range."""
+    r = np.hypot(x, y)
+    near = r < 4.0 / kappa_max
+    if np.any(near):
+        raise ValueError(
+            f"x, y: {quantity} at {int(near.sum())} point(s) within {4.0 / kappa_max:.3g} m of "
+            f"a point load (nearest {float(r.min()):.3g} m): on a Kirchhoff plate it is "
+            "infinite under the load (it grows as ln(1/r)), and the wavenumber grid "
+            f"(kappa_max = {kappa_max:.4g} rad/m) resolves it from 4/kappa_max on; evaluate "
+            "farther from the wheels, raise kappa_max, or use a LayeredPavement (it spreads "
+            "each wheel load over its contact area)")
 
 
 def _refined(kap: np.ndarray, factor: int) -> np.ndarray:
