@@ -15,8 +15,10 @@ elements (:class:`randvib.nonlinear.NonlinearVehicle`, :class:`randvib.active.Se
 an asymmetric damper's coefficients, a bump stop's gap) run design by design through
 :func:`analyze_design` — each nonlinear design statistically linearized to its own fixed
 point — into the same table with the same index names. A design without a stationary
-response — its linearization finds no fixed point, or its closed loop is unstable
-(:class:`randvib.active.UnstableClosedLoop`) — gets NaN for every index, its reason in
+response — its linearization finds no fixed point, its closed loop is unstable
+(:class:`randvib.active.UnstableClosedLoop`), or the model itself is
+(:class:`randvib.vehicle.UnstableVehicle`: a factory that allows negative damping) — gets
+NaN for every index, its reason in
 ``result.meta["failures"]`` and one :class:`~randvib.warnings.NumericalStabilityWarning`
 for the study (the first design sets the grid: there it is an error); any other error of a
 design (a bad parameter) is raised, naming the design.
@@ -434,7 +436,10 @@ def sweep(vehicle: str | Callable, parameters: dict[str, Sequence[float]] | None
         docstring).
     parameters : dict
         ``{name: [values]}`` of the factory's keyword arguments (SI units): the axes of a
-        full grid. Not with ``designs``.
+        full grid. Not with ``designs``. Designs the batched path evaluates without
+        building their models still meet the factory's checks of single parameters
+        (:class:`ParameterRanges`; a check across parameters applies to the designs it
+        builds: the first, a middle and the last, and each parameter's extremes).
     road : RoadPSD
     speed : float or sequence of float
         [m/s]. A sequence adds ``"speed"`` as the last axis of the grid (all speeds share
@@ -605,17 +610,18 @@ def _study_grid(make, base, table, road, speed) -> np.ndarray | None:
     first = build_design(make, base, dict(zip(names, values[0].tolist(), strict=True)))
     if not isinstance(first, VehicleModel):
         return None
-    models = [first]
-    for row in _grid_probes(table):
-        if np.array_equal(row, values[0]):
+    models = []
+    for k, row in enumerate([values[0], *_grid_probes(table)]):
+        if k and np.array_equal(row, values[0]):
             continue
         try:
-            model = build_design(make, base, dict(zip(names, row.tolist(), strict=True)))
+            model = first if k == 0 else build_design(
+                make, base, dict(zip(names, row.tolist(), strict=True)))
+            model.check_stable()       # an unstable design is NaN: it sets no grid
         except (ValueError, TypeError, ArithmeticError):
             continue        # (the study meets this design again and handles it there)
-        if isinstance(model, VehicleModel):
-            models.append(model)
-    return default_road_grid(models, road, speed)
+        models.append(model)
+    return default_road_grid(models, road, speed) if models else None
 
 
 def _probe(make, base, first, road, speed, f, coherence,
@@ -630,6 +636,10 @@ def _probe(make, base, first, road, speed, f, coherence,
     try:
         return analyze_design(model, road, speed, f, coherence=coherence,
                               linearization=linearization), model
+    except UnstableVehicle as exc:
+        raise UnstableVehicle(f"design {first}: the first design of a study sets its "
+                              f"frequency grid and checks its indices, and it is unstable "
+                              f"({exc}); put a stable design first") from exc
     except LinearizationDidNotConverge as exc:
         raise LinearizationDidNotConverge(
             f"design {first}: the first design of a study sets its frequency grid and checks "

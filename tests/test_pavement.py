@@ -47,6 +47,15 @@ def test_static_limit_is_hetenyi():
     np.testing.assert_allclose(H[0].imag, 0.0, atol=1e-12)
 
 
+def test_pasternak_static_deflection_of_a_stiff_shear_layer_is_the_membrane():
+    """G >> sqrt(EI k): a membrane on springs, w = P e^{-sqrt(k/G)|x|} / (2 sqrt(G k)); the
+    small root no longer cancels (G = 1e16 N gave NaN)."""
+    beam = BeamOnFoundation(**BEAM, shear=1e16)
+    x = np.array([0.0, 1e3, 1e4])
+    membrane = np.exp(-np.sqrt(BEAM["k"] / 1e16) * x) / (2 * np.sqrt(1e16 * BEAM["k"]))
+    np.testing.assert_allclose(beam.static_deflection(x), membrane, rtol=1e-6)
+
+
 @pytest.mark.reference(
     source="scipy.integrate.quad (QAWF) of the Fourier integral P/pi int cos(kx) / "
            "(EI k^4 + G k^2 + k) dk",
@@ -270,10 +279,16 @@ def test_moving_response_from_vehicle_analysis():
     np.testing.assert_allclose(both.mean, 2 * mr.mean, rtol=1e-10)
 
 
-@pytest.mark.parametrize(("y", "track"), [(0.0, ["FL", "RL"]), (0.9, ["FL", "RL"]),
-                                          (-0.2, ["FR", "RR"]), (-5.0, ["FR", "RR"])])
-def test_track_wheels_is_the_nearest_track(y, track):
-    assert rv.pavement.track_wheels(rv.vehicles.full_car(), y) == track
+@pytest.mark.parametrize(("vehicle", "y", "track"), [
+    ("full_car", 0.0, ["FL", "RL"]), ("full_car", 0.9, ["FL", "RL"]),
+    ("full_car", -0.2, ["FR", "RR"]), ("full_car", -5.0, ["FR", "RR"]),
+    # one wheel per axle when the axles' tracks differ (0.761 / 0.755 m; 1.0 / 0.9 m)
+    ("passenger_car", 0.0, ["FL", "RL"]), ("tandem_truck", 0.0, ["1L", "2L", "3L"]),
+    ("tandem_truck", -0.95, ["1R", "2R", "3R"]), ("half_car", 0.0, ["F", "R"]),
+    ("half_car", -1.0, ["F", "R"]),               # (single track: on the centreline)
+])
+def test_track_wheels_is_one_side(vehicle, y, track):
+    assert rv.pavement.track_wheels(rv.vehicles.MODELS[vehicle](), y) == track
 
 
 def test_wheel_choice_errors():

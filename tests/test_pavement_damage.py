@@ -220,6 +220,9 @@ def test_wheel_selection_and_bad_input(roughness_speed_table):
         pass_damage(beam, res, "shell_rutting", wheels=["XX"])
     with pytest.raises(ValueError, match="static_loads, offsets, speed: required"):
         pass_damage(beam, res.contact_force_spectrum(), "shell_rutting")
+    with pytest.raises(ValueError, match="wheels: selects the wheels of an Analysis"):
+        pass_damage(beam, res.contact_force_spectrum(), "shell_rutting", static_loads=[1.0] * 4,
+                    offsets=[0.0] * 4, speed=20.0, wheels=["FL"])
     with pytest.raises(TypeError, match="source: must be an Analysis or a force Spectrum"):
         pass_damage(beam, 3.0, "shell_rutting")
 

@@ -405,6 +405,18 @@ def test_unstable_designs_are_nan_with_the_reason(method):
     assert failure["design"] == {"c": -800.0, "speed": 20.0}
     assert failure["reason"].startswith("vehicle: model 'custom' is unstable: the eigenvalue "
                                         "1+19.97i 1/s has a positive real part")
+    # the unstable corner sets no grid (its negative damping ratio asked for 36894 points):
+    # the first design and the other corner do
+    stable = rv.default_road_grid([sdof(800.0), sdof(1600.0)], ROAD, 20.0)
+    np.testing.assert_array_equal(res.f, stable)
+    assert res.f.size < 2000
+
+
+def test_an_unstable_first_design_is_named():
+    with pytest.raises(rv.vehicle.UnstableVehicle, match=r"design \{'c': -800.0\}: the first "
+                                                          "design of a study sets its frequency "
+                                                          "grid .* it is unstable"):
+        sweep(sdof, {"c": [-800.0, 800.0]}, ROAD, 20.0, indices=["dlc.W"], progress=False)
 
 
 # ---------------------------------------------------------------- design lists

@@ -69,9 +69,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                   "or ERD)")
     pro.add_argument("--format", choices=["csv", "erd"],
                      help="file format (default: from the extension)")
-    pro.add_argument("--units", help="elevation unit when the file does not say (e.g. mm)")
+    pro.add_argument("--units", help="elevation unit (e.g. mm; replaces the file's own)")
     pro.add_argument("--distance-units", metavar="UNIT",
-                     help="distance unit of a CSV file that does not say (e.g. m, ft)")
+                     help="distance unit of a CSV file (e.g. m, ft; replaces its header's)")
     pro.add_argument("--segment", type=float, default=100.0, metavar="M",
                      help="segment length [m] (default 100; 160.9 = 0.1 mi)")
     pro.add_argument("--threshold", type=float, default=2.5, metavar="M_PER_KM",

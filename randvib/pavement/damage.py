@@ -356,7 +356,9 @@ class PassDamage:
     x : ndarray (nw,)
         Observation points [m] in the moving frame (under each wheel).
     mean_strain, std_strain : ndarray (nw,)
-        Mean and standard deviation of the critical strain under each wheel [-].
+        Mean and standard deviation of the critical strain under each wheel [-], in the
+        law's damaging sense: tension-positive for fatigue cracking, compression-positive
+        for rutting on a LayeredPavement.
     per_wheel : ndarray (nw,)
         Expected damage of each wheel's pass.
     static_per_wheel : ndarray (nw,)
@@ -450,7 +452,7 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
         ``strain_x``/``strain_y``, the top for ``strain_z``). Default: the first layer (the
         asphalt) for a fatigue law, the last (the subgrade) for a rutting law. Its strains
         are tension-positive; a rutting law's damaging sense is compression, so their sign
-        is turned for it (the ``mean`` of the result is then compression-positive).
+        is turned for it (the result's ``mean_strain`` is then compression-positive).
 
     Returns
     -------
@@ -509,6 +511,9 @@ def _wheel_loads(model, source, wheels, static_loads, offsets, speed):
     if isinstance(source, Spectrum):
         if static_loads is None or offsets is None or speed is None:
             raise ValueError("static_loads, offsets, speed: required with a force Spectrum")
+        if wheels is not None:
+            raise ValueError("wheels: selects the wheels of an Analysis; a force Spectrum's "
+                             "forces all load the pavement (select them from the Spectrum)")
         P0 = check_finite_array("static_loads", np.atleast_1d(static_loads), ndim=1)
         pos = np.asarray(offsets, dtype=float)
         pos = np.column_stack([pos, np.zeros(pos.size)]) if pos.ndim == 1 else pos

@@ -208,7 +208,8 @@ class BeamOnFoundation:
             b = self.beta
             return P * b / (2 * k) * np.exp(-b * ax) * (np.cos(b * ax) + np.sin(b * ax))
         root = np.sqrt(complex(G * G - 4.0 * EI * k))
-        s1, s2 = (G - root) / (2.0 * EI), (G + root) / (2.0 * EI)
+        s2 = (G + root) / (2.0 * EI)
+        s1 = 2.0 * k / (G + root)          # = (G - root) / 2EI, without its cancellation
         a, b = np.sqrt(s1), np.sqrt(s2)
         if abs(s2 - s1) <= 1e-7 * abs(s1):        # a double root: the limit a -> b
             w = (1.0 + a * ax) * np.exp(-a * ax) / (4.0 * EI * a ** 3)

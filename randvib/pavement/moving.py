@@ -388,7 +388,7 @@ class MovingResponse:
 def loading_wheels(vehicle, model, y: float = 0.0,
                    wheels: Sequence[str] | None = None) -> list[str]:
     """The wheels of ``vehicle`` that load ``model``: ``wheels`` (checked), else on a beam
-    the track nearest to ``y`` (:func:`track_wheels`), else all."""
+    the wheels on the side of ``y`` (:func:`track_wheels`), else all."""
     if wheels is not None:
         names = [str(w) for w in wheels]
         unknown = [w for w in names if w not in vehicle.wheel_names]
@@ -401,11 +401,12 @@ def loading_wheels(vehicle, model, y: float = 0.0,
 
 
 def track_wheels(vehicle, y: float = 0.0) -> list[str]:
-    """The wheels of ``vehicle`` on the wheel track nearest to the lateral position ``y``
-    [m]: the wheels that load a beam (a 1-D pavement model is one wheel path).
+    """The wheels of ``vehicle`` on the side of its centreline where the lateral position
+    ``y`` [m] lies: the wheels that load a beam (a 1-D pavement model is one wheel path).
 
-    Wheels within 1 mm of the nearest wheel's lateral position form the track; between two
-    tracks equally near (``y = 0`` on a symmetric vehicle) the left one (larger ``y``).
+    The left side (``y > 0``) for ``y >= 0``, the right for ``y < 0``; one wheel per axle
+    whatever the axles' track widths. Wheels on the centreline (within 1 mm: a quarter
+    car, a single-track model) are on both sides.
 
     Parameters
     ----------
@@ -423,15 +424,13 @@ def track_wheels(vehicle, y: float = 0.0) -> list[str]:
     >>> import randvib as rv
     >>> track_wheels(rv.vehicles.full_car()), track_wheels(rv.vehicles.full_car(), -0.5)
     (['FL', 'RL'], ['FR', 'RR'])
+    >>> track_wheels(rv.vehicles.passenger_car())    # front and rear tracks differ
+    ['FL', 'RL']
     >>> track_wheels(rv.vehicles.quarter_car())
     ['W']
     """
-    lateral = np.array([w.y for w in vehicle.wheels], dtype=float)
-    distance = np.abs(lateral - float(y))
-    near = distance <= distance.min() + 1e-3
-    side = lateral[near].max()                  # (ties: the left track)
-    return [w.name for w, ly in zip(vehicle.wheels, lateral, strict=True)
-            if abs(ly - side) <= 1e-3]
+    side = 1.0 if float(y) >= 0 else -1.0
+    return [w.name for w in vehicle.wheels if abs(w.y) <= 1e-3 or np.sign(w.y) == side]
 
 
 def moving_response(model, source, x, *, speed: float | None = None, y: float = 0.0,
@@ -455,8 +454,8 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
         pavement, where the response is observed; a beam is the wheel path nearest to it.
     wheels : sequence of str, optional
         The wheels of an Analysis that load the pavement. Default: on a beam (one wheel
-        path) the wheels of the track nearest to ``y`` (:func:`track_wheels`: the left
-        track of a symmetric vehicle at ``y = 0``), on a plate or a layered pavement all.
+        path) the wheels on the side of ``y`` (:func:`track_wheels`: the left side at
+        ``y = 0``), on a plate or a layered pavement all.
     quantity : str
         See :func:`follow_up_frf`.
     layer : int or str, optional

@@ -237,9 +237,9 @@ class Report:
         The time-domain cross-check's rows (:class:`randvib.timedomain.CrossCheck`) with
         ``unit``, ``road`` and ``speed`` [m/s].
     pavement : dict, optional
-        The pavement response of the reference case: ``kind`` ``"beam"`` (positions ``x``
-        [m], ``mean`` and ``std`` of the deflection [m], the grid ``checks``) or
-        ``"layered"``.
+        The pavement response of the reference case: ``kind`` ``"beam"`` (the ``wheels``
+        of the path, positions ``x`` [m], ``mean`` and ``std`` of the deflection [m], the
+        grid ``checks``) or ``"layered"``.
     warnings : list of str
         Warnings raised while computing (``"Category: message"``).
     fatigue : dict, optional
