@@ -43,7 +43,6 @@ from .sweep import ParameterRanges, analyze_design, build_design, index_value
 from .vehicle.frf import MIN_POINTS_PER_BAND, half_power_points
 from .vehicle.library import MODELS
 from .vehicle.model import UnstableVehicle, unstable_reason
-from .vehicle.realmodal import real_modal_maps
 from .warnings import GridResolutionWarning, warn
 
 __all__ = ["Evaluator"]
@@ -479,14 +478,13 @@ class Evaluator:
                              "nonlinear models, evaluated design by design: optimise with a "
                              "derivative-free method or on the values (ev(design))")
         self._ranges.check(x[None])
-        maps = real_modal_maps(*self._batched.plan.matrices(x[None]))
-        if maps is not None:
-            unstable, worst = maps.unstable()
-            if unstable[0]:
-                self._refuse_unstable(x, worst[0])
         start = time.perf_counter()
-        out = index_gradients(self._batched, x)
-        self.elapsed += time.perf_counter() - start
+        try:
+            out = index_gradients(self._batched, x)
+        except UnstableVehicle as exc:
+            raise UnstableVehicle(f"design {self.design(x)}: {exc}") from exc
+        finally:
+            self.elapsed += time.perf_counter() - start
         self.gradient_evaluations += 1
         return out
 

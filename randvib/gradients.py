@@ -35,6 +35,7 @@ from .batched import BatchedEvaluator
 from .indices import IndexStats, evaluate
 from .ride import weighting_squared
 from .vehicle.body_modes import body_modes
+from .vehicle.model import UnstableVehicle, unstable_reason
 from .vehicle.statics import G_ACCEL
 
 __all__ = ["IndexGradients", "index_gradients"]
@@ -228,7 +229,11 @@ def index_gradients(ev: BatchedEvaluator, x) -> IndexGradients:
     if part is None:
         raise ValueError("x: the modes of this design do not pair into well-conditioned real "
                          "blocks (near-defective damping): no batched evaluation")
-    stats, _, _ = part
+    stats, maps, _ = part
+    unstable, worst = maps.unstable()
+    if unstable[0]:               # (no stationary response: no index, no gradient)
+        raise UnstableVehicle(f"vehicle: model {ev.plan.vehicle!r} is "
+                              f"{unstable_reason(worst[0])}")
     mats = ev.plan.matrices(x)
     dmats = ev.plan.derivatives()
     d = _stat_derivatives(ev, stats, mats, dmats)

@@ -441,8 +441,9 @@ def pass_damage(model, source, law: FatigueCrackingLaw | RuttingLaw | str, *,
         Asphalt modulus ``|E*|`` [Pa] for fatigue laws.
     wheels : sequence of str, optional
         Wheels of an Analysis that load this pavement line. Default: on a beam (one wheel
-        path) the left track (:func:`~randvib.pavement.moving.track_wheels`, e.g.
-        ``["FL", "RL"]``), on a plate all.
+        path) the left side, one wheel per axle
+        (:func:`~randvib.pavement.moving.track_wheels`, e.g. ``["FL", "RL"]``); on a
+        LayeredPavement all.
     quantity : str, optional
         Model quantity giving the critical strain. Default: ``"strain"`` on a beam; on a
         LayeredPavement ``"strain_x"`` for a fatigue law and ``"strain_z"`` for a rutting

@@ -451,7 +451,8 @@ def moving_response(model, source, x, *, speed: float | None = None, y: float = 
         Observation points [m] in the follow-up frame (vehicle reference at 0, forward +).
     y : float
         Lateral position of the observation line [m] (left +): on a plate or a layered
-        pavement, where the response is observed; a beam is the wheel path nearest to it.
+        pavement, where the response is observed; a beam is the wheel path of the
+        vehicle's side where ``y`` lies (:func:`track_wheels`).
     wheels : sequence of str, optional
         The wheels of an Analysis that load the pavement. Default: on a beam (one wheel
         path) the wheels on the side of ``y`` (:func:`track_wheels`: the left side at

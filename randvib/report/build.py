@@ -467,15 +467,16 @@ def _pavement(spec: Spec, ref: Case) -> dict:
                          f"ahead of the first axle), got {lo:g} m")
     x = np.linspace(lo, hi, 61)
     f = np.geomspace(0.2, 60.0, 500)
+    path = track_wheels(spec.vehicle)                # (a beam is one wheel path)
     with warnings.catch_warnings(record=True) as caught:     # the checks' verdict
         warnings.simplefilter("always")
         res = analyze(spec.vehicle, ref.road_model, ref.speed, f, coherence=spec.coherence)
-        mr = moving_response(beam, res, x, check=True)
+        mr = moving_response(beam, res, x, check=True, wheels=path)
         finite = bool(np.all(np.isfinite(mr.std)))
     checks = sorted({f"{w.category.__name__}: {w.message}" for w in caught})
     for w in caught:                                 # (and in the report's warning list)
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return {"kind": "beam", "model": repr(beam), "wheels": track_wheels(spec.vehicle),
+    return {"kind": "beam", "model": repr(beam), "wheels": path,
             "road": ref.road, "speed": ref.speed,
             "critical_speed": beam.critical_speed, "x": x.tolist(), "mean": mr.mean.tolist(),
             "std": mr.std.tolist(), "max_mean": float(mr.mean.max()),

@@ -11,7 +11,7 @@ import warnings
 import numpy as np
 
 from ..analysis import analyze, default_frequency_grid
-from ..pavement import moving_response
+from ..pavement import moving_response, track_wheels
 from ..pavement.damage import (
     ASPHALT_INSTITUTE_FATIGUE,
     ASPHALT_INSTITUTE_RUTTING,
@@ -64,7 +64,8 @@ def layered_section(spec, ref) -> dict:
     y = wheels[0].y
     # the wheels on the first wheel's side pass over this path (each is one repetition,
     # its critical strains taken under its own centre)
-    path = [w for w in wheels if np.sign(w.y) == np.sign(y)]
+    on_path = set(track_wheels(spec.vehicle, y))
+    path = [w for w in wheels if w.name in on_path]
     xs = [w.x for w in wheels]
     lo = p.get("x_min", min(xs) - 3.0)
     hi = p.get("x_max", max(xs) + 3.0)

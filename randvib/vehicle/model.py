@@ -460,14 +460,15 @@ class VehicleModel:
         ...     print(str(err)[:64])
         vehicle: model 'custom' is unstable: the eigenvalue 1+19.97i 1/s
         """
+        from .realmodal import instability
+
         maps = self.real_modal_form(outputs)
-        if maps is not None:
-            lam = maps.eigenvalues()[0]
-        else:
-            lam = np.linalg.eigvals(self.state_matrix())
-        worst = lam[np.argmax(lam.real)]
-        if worst.real > 1e-9 * float(np.abs(lam).max()):
-            raise UnstableVehicle(f"vehicle: model {self.name!r} is {unstable_reason(worst)}")
+        lam = maps.eigenvalues()[0] if maps is not None else \
+            np.linalg.eigvals(self.state_matrix())
+        unstable, worst = instability(lam)
+        if unstable[0]:
+            raise UnstableVehicle(f"vehicle: model {self.name!r} is "
+                                  f"{unstable_reason(worst[0])}")
 
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every 2x2 block of the real modal form

@@ -100,9 +100,7 @@ class RealModalMaps:
         >>> bad.tolist(), worst.real.round(2).tolist()
         ([False, False, True], [-0.2, 0.0, 0.2])
         """
-        lam = self.eigenvalues()
-        worst = lam[np.arange(lam.shape[0]), np.argmax(lam.real, axis=-1)]
-        return worst.real > 1e-9 * np.abs(lam).max(axis=-1, initial=0.0), worst
+        return instability(self.eigenvalues())
 
     def modal_parameters(self) -> tuple[np.ndarray, np.ndarray]:
         """Natural frequency [Hz] and damping ratio of every block, each (B, n): for a
@@ -151,6 +149,22 @@ def _apply_block(J11, J12, J21, J22, X: np.ndarray) -> np.ndarray:
 
 
 @limited
+def instability(lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Which rows of eigenvalues ``lam`` (B, m) [1/s] are unstable, ``Re(lambda) > 1e-9
+    max|lambda|`` (an undamped or rigid-body mode, real part zero to round-off, is not),
+    and each row's eigenvalue with the largest real part: ((B,) bool, (B,) complex).
+
+    Examples
+    --------
+    >>> bad, worst = instability(np.array([[-1 + 2j, -1 - 2j], [1e-12 + 3j, 1e-12 - 3j]]))
+    >>> bad.tolist(), worst.real.tolist()
+    ([False, False], [-1.0, 1e-12])
+    """
+    lam = np.atleast_2d(lam)
+    worst = lam[np.arange(lam.shape[0]), np.argmax(lam.real, axis=-1)]
+    return worst.real > 1e-9 * np.abs(lam).max(axis=-1, initial=0.0), worst
+
+
 def real_modal_maps(M, C, K, Kf, Cf, Dq, Dv, Da, Ex, Ev) -> RealModalMaps | None:
     """The real modal form of ``B`` designs; None if the eigenvectors are ill-conditioned.
 
